@@ -2,6 +2,7 @@
 add_library(hypan_batch STATIC
   src/job.cpp
   src/cone_cases.cpp
+  src/panel_cases.cpp
   src/report.cpp
   src/mesh_output.cpp
 )

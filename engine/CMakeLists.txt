@@ -16,6 +16,8 @@ add_library(hypan_engine STATIC
   src/mesh_checks.cpp
   src/block_solver.cpp
   src/loads.cpp
+  src/influence_assembly.cpp
+  src/steady_linear.cpp
 )
 add_library(hypan::engine ALIAS hypan_engine)
 target_include_directories(hypan_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

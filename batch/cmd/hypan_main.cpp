@@ -1,5 +1,6 @@
 // The `hypan` command: thin layer over hypan::batch. Exit codes: 0 success, 1 internal error,
-// 2 invalid input (option, value or job file), 3 detached shock (`hypan cone`).
+// 2 invalid input (option, value or job file), 3 detached shock (`hypan cone`), 4 `hypan run`
+// finished but some cases failed (each has its status and message in the output).
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -15,6 +16,7 @@
 #include "hypan/batch/cone_cases.h"
 #include "hypan/batch/job.h"
 #include "hypan/batch/mesh_output.h"
+#include "hypan/batch/panel_cases.h"
 #include "hypan/batch/report.h"
 #include "hypan/engine/bodies.h"
 #include "hypan/engine/cone_theory.h"
@@ -26,6 +28,7 @@ namespace {
 constexpr int kExitInternal = 1;
 constexpr int kExitInput = 2;
 constexpr int kExitDetached = 3;
+constexpr int kExitCasesFailed = 4;
 
 struct ConeArgs {
   double mach = 0, half_angle_deg = 0, gamma = 1.4, pivot = 0.0;
@@ -38,7 +41,7 @@ struct MeshArgs {
 };
 
 struct RunArgs {
-  std::string job;
+  std::string job, cp;
   bool json = false;
 };
 
@@ -76,17 +79,34 @@ int RunJob(const RunArgs& a) {
   using namespace hypan::batch;
   try {
     const Job job = ParseJobFile(a.job);
-    const RunResult r = RunConeJob(job);
+    RunResult r;
+    if (IsConeModel(job.method.model)) {
+      if (!a.cp.empty()) spdlog::warn("--cp: the cone models have no panels; no file written");
+      r = RunConeJob(job);
+    } else {
+      PanelRunOptions o;
+      o.cp_vtp = a.cp.empty() ? job.output.cp_vtp : a.cp;
+      o.log = [](const std::string& line) { spdlog::info("{}", line); };
+      r = RunPanelJob(job, o);
+    }
     if (a.json)
       std::cout << RunResultJson(r).dump(2) << "\n";
     else
       std::cout << RunResultTable(job, r);
     std::size_t failed = 0;
     for (const auto& c : r.cases) failed += c.status != "ok";
-    if (failed) spdlog::warn("{} of {} cases failed (see their status and message)", failed, r.cases.size());
+    if (failed) {
+      spdlog::error("{} of {} cases failed (see their status and message)", failed, r.cases.size());
+      for (const auto& d : r.derivatives)
+        if (d.status != "ok") spdlog::error("{}", d.message);
+      return kExitCasesFailed;
+    }
     return 0;
   } catch (const JobError& e) {
     spdlog::error("{}", e.what());
+    return kExitInput;
+  } catch (const hypan::engine::InputError& e) {
+    spdlog::error("{}: [body] {}: {}", a.job, e.field(), e.what());
     return kExitInput;
   }
 }
@@ -147,6 +167,7 @@ int main(int argc, char** argv) {
   auto* run_cmd = app.add_subcommand("run", "run a job file (TOML)");
   run_cmd->add_option("job", run.job, "job file")->required();
   run_cmd->add_flag("--json", run.json, "print {\"cases\": [...], \"derivatives\": [...]} on stdout");
+  run_cmd->add_option("--cp", run.cp, "write the panels' Cp of every case (VTK XML PolyData, .vtp)");
 
   try {
     app.parse(argc, argv);

@@ -36,6 +36,8 @@ ConeCoefficients Evaluate(const std::string& model, double mach, double sigma, d
 }  // namespace
 
 RunResult RunConeJob(const Job& job) {
+  if (!IsConeModel(job.method.model))
+    throw JobError(fmt::format("{}: model '{}' is not a cone model", job.path, job.method.model));
   RunResult out;
   const double sigma = job.body.half_angle_deg * kDeg;
   const double l = job.body.length;
@@ -65,14 +67,8 @@ RunResult RunConeJob(const Job& job) {
       out.derivatives.push_back(d);
       for (double alpha_deg : job.flow.alpha_deg) {
         for (double beta_deg : job.flow.beta_deg) {
-          CaseResult r;
-          r.mach = mach;
-          r.alpha_deg = alpha_deg;
-          r.beta_deg = beta_deg;
-          r.k = k;
-          if (d.status != "ok") {
-            r.status = d.status;
-            r.message = d.message;
+          CaseResult r = StartCase(mach, alpha_deg, beta_deg, k, d);
+          if (r.status != "ok") {
             out.cases.push_back(r);
             continue;
           }

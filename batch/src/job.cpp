@@ -26,7 +26,8 @@ const std::map<std::string, std::vector<std::string>>& ValidKeys() {
                 "rotate_deg"}},
       {"flow", {"mach", "alpha_deg", "beta_deg", "k", "gamma"}},
       {"reference", {"area", "length", "moment_center"}},
-      {"method", {"model"}},
+      {"method", {"model", "pressure", "base_pressure"}},
+      {"output", {"cp"}},
   };
   return keys;
 }
@@ -265,9 +266,16 @@ void ParseBody(const Reader& r, const toml::table& body, engine::BodySpec& spec)
 }  // namespace
 
 const std::vector<std::string>& KnownModels() {
-  static const std::vector<std::string> models{"cone-exact", "cone-linear"};
+  static const std::vector<std::string> models{"linear", "cone-exact", "cone-linear"};
   return models;
 }
+
+const std::vector<std::string>& KnownPressureRules() {
+  static const std::vector<std::string> rules{"isentropic", "second-order", "slender-body", "linear"};
+  return rules;
+}
+
+bool IsConeModel(const std::string& model) { return model.rfind("cone-", 0) == 0; }
 
 Job ParseJobText(const std::string& text, const std::string& source_name, JobPurpose purpose) {
   Job job;
@@ -291,6 +299,7 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
   if (!flow) throw JobError(fmt::format("{}: missing table [flow]", source_name));
   if (const auto* n = flow->get("mach")) {
     job.flow.mach = r.Sweep(*n, "mach");
+    job.flow.mach_location = fmt::format("{}:{}:{}", source_name, n->source().begin.line, n->source().begin.column);
     RequireAll(r, *n, job.flow.mach, "mach", [](double m) { return m > 1.0; }, "Mach number must be > 1");
   } else {
     r.Fail(flow->source(), "[flow] needs 'mach'");
@@ -308,7 +317,7 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
     RequireAll(r, *n, job.flow.k, "k", [](double k) { return k >= 0.0; }, "reduced frequency must be >= 0");
     for (double k : job.flow.k)
       if (k != 0.0)
-        r.Fail(n->source(), "k > 0 needs an unsteady model; the cone models are steady (use k = 0)");
+        r.Fail(n->source(), "k > 0 needs the unsteady method, which is not implemented yet (use k = 0)");
   }
   if (const auto* n = flow->get("gamma")) {
     job.flow.gamma = r.Number(*n, "gamma");
@@ -332,19 +341,44 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
   }
 
   if (const toml::table* method = root["method"].as_table()) {
-    if (const auto* n = method->get("model")) {
-      const auto m = n->value<std::string>();
-      const auto& known = KnownModels();
-      if (!m || std::find(known.begin(), known.end(), *m) == known.end())
-        r.Fail(n->source(), fmt::format("unknown model; available: \"{}\"", fmt::join(known, "\", \"")));
-      job.method.model = *m;
+    auto choice = [&](const char* key, const std::vector<std::string>& known, std::string& dst) {
+      const auto* n = method->get(key);
+      if (!n) return;
+      const auto v = n->value<std::string>();
+      if (!v || std::find(known.begin(), known.end(), *v) == known.end())
+        r.Fail(n->source(), fmt::format("unknown {}; available: \"{}\"", key, fmt::join(known, "\", \"")));
+      dst = *v;
+    };
+    choice("model", KnownModels(), job.method.model);
+    choice("pressure", KnownPressureRules(), job.method.pressure);
+    if (const auto* n = method->get("base_pressure")) {
+      if (const auto v = n->value<std::string>()) {
+        if (*v == "none") job.method.base_pressure = BasePressure::kNone;
+        else if (*v == "vacuum") job.method.base_pressure = BasePressure::kVacuum;
+        else r.Fail(n->source(), "'base_pressure' must be \"none\", \"vacuum\" or a pressure coefficient");
+      } else {
+        job.method.base_pressure = BasePressure::kValue;
+        job.method.base_cp = r.Number(*n, "base_pressure");
+      }
     }
   }
-  if (purpose == JobPurpose::kRun && job.body.kind != "cone") {
+  if (const toml::table* output = root["output"].as_table()) {
+    if (const auto* n = output->get("cp")) {
+      const auto v = n->value<std::string>();
+      if (!v || v->empty()) r.Fail(n->source(), "'cp' must be a file name (.vtp)");
+      job.output.cp_vtp = *v;
+    }
+  }
+  if (purpose == JobPurpose::kRun && job.body.kind == "mesh" && (!job.reference.area || !job.reference.length)) {
+    const toml::node* where = root["reference"].node();
+    r.Fail(where ? where->source() : root["body"]["kind"].node()->source(),
+           "an imported mesh has no base or body length to default to: give [reference] area and length");
+  }
+  if (purpose == JobPurpose::kRun && IsConeModel(job.method.model) && job.body.kind != "cone") {
     const toml::node* where = root["method"]["model"].node();
     if (!where) where = root["body"]["kind"].node();
-    r.Fail(where->source(), fmt::format("model '{}' needs [body] kind = \"cone\" (the panel models come "
-                                        "with their issues); `hypan mesh` accepts any body",
+    r.Fail(where->source(), fmt::format("model '{}' needs [body] kind = \"cone\"; use model = \"linear\" "
+                                        "for other bodies",
                                         job.method.model));
   }
   return job;

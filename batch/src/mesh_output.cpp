@@ -65,7 +65,7 @@ void WriteFileAtomically(const std::string& path, const std::string& text) {
   }
 }
 
-void WriteVtp(const engine::SurfaceMesh& m, const std::string& path) {
+void WriteVtp(const engine::SurfaceMesh& m, const std::string& path, const std::vector<CellArray>& cell_arrays) {
   // VTK XML PolyData, ASCII. (Debian's VTK development package pulls ~200 packages, among them
   // an MPI HDF5 that conflicts with the serial one hypan uses; this format is a few tags.)
   std::string s;
@@ -88,7 +88,16 @@ void WriteVtp(const engine::SurfaceMesh& m, const std::string& path) {
     s += fmt::format("{:.17g}\n", engine::TriangleArea(m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]));
   s += "</DataArray>\n<DataArray type=\"Int32\" Name=\"component\" format=\"ascii\">\n";
   for (int c : m.component) s += fmt::format("{}\n", c);
-  s += "</DataArray>\n</CellData>\n</Piece>\n</PolyData>\n";
+  s += "</DataArray>\n";
+  for (const auto& a : cell_arrays) {
+    if (a.values->size() != m.triangles.size())
+      throw std::runtime_error(fmt::format("{}: array '{}' has {} values for {} panels", path, a.name,
+                                           a.values->size(), m.triangles.size()));
+    s += fmt::format("<DataArray type=\"Float64\" Name=\"{}\" format=\"ascii\">\n", a.name);
+    for (double v : *a.values) s += fmt::format("{:.17g}\n", v);
+    s += "</DataArray>\n";
+  }
+  s += "</CellData>\n</Piece>\n</PolyData>\n";
   // Component names, in id order, as a comment ParaView ignores.
   s += "<!-- components:";
   for (const auto& name : m.component_names) s += " " + name;

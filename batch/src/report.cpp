@@ -1,5 +1,6 @@
 #include "hypan/batch/report.h"
 
+#include <algorithm>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -91,11 +92,14 @@ std::string ConeReportTable(const engine::ConeReport& r) {
 
 nlohmann::json RunResultJson(const RunResult& r) {
   nlohmann::json cases = nlohmann::json::array(), derivs = nlohmann::json::array();
-  for (const auto& c : r.cases)
-    cases.push_back({{"mach", c.mach}, {"alpha_deg", c.alpha_deg}, {"beta_deg", c.beta_deg},
-                     {"k", c.k}, {"status", c.status}, {"message", c.message}, {"CN", c.CN},
-                     {"CA", c.CA}, {"CY", c.CY}, {"CL", c.CL}, {"CD", c.CD}, {"Cm", c.Cm},
-                     {"Cn", c.Cn}, {"Cl", c.Cl}, {"xcp", c.xcp}});
+  for (const auto& c : r.cases) {
+    nlohmann::json row{{"mach", c.mach}, {"alpha_deg", c.alpha_deg}, {"beta_deg", c.beta_deg},
+                       {"k", c.k}, {"status", c.status}, {"message", c.message}, {"CN", c.CN},
+                       {"CA", c.CA}, {"CY", c.CY}, {"CL", c.CL}, {"CD", c.CD}, {"Cm", c.Cm},
+                       {"Cn", c.Cn}, {"Cl", c.Cl}, {"xcp", c.xcp}};
+    if (c.Ch) row["Ch"] = *c.Ch;
+    cases.push_back(row);
+  }
   for (const auto& d : r.derivatives)
     derivs.push_back({{"mach", d.mach}, {"k", d.k}, {"status", d.status}, {"message", d.message},
                       {"CN_alpha", d.CN_alpha}, {"Cm_alpha", d.Cm_alpha}, {"xcp", d.xcp}});
@@ -105,14 +109,17 @@ nlohmann::json RunResultJson(const RunResult& r) {
 }
 
 std::string RunResultTable(const Job& job, const RunResult& r) {
+  const std::string body = job.body.kind == "cone"
+                               ? fmt::format("{} deg cone, length {}", job.body.half_angle_deg, job.body.length)
+                               : fmt::format("body kind {}", job.body.kind);
   std::string out = fmt::format(
-      "{}: {} {} deg cone, length {}; model {}; S_ref = {:.6g}, L_ref = {:.6g}, moment centre "
-      "[{}, {}, {}]\n",
-      job.path, job.body.kind, job.body.half_angle_deg, job.body.length, job.method.model,
-      r.reference_area, r.reference_length, job.reference.moment_center[0],
+      "{}: {}; model {}; S_ref = {:.6g}, L_ref = {:.6g}, moment centre [{}, {}, {}]\n", job.path, body,
+      job.method.model, r.reference_area, r.reference_length, job.reference.moment_center[0],
       job.reference.moment_center[1], job.reference.moment_center[2]);
-  out += fmt::format("{:>7} {:>7} {:>7} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>7}  {}\n", "mach",
-                     "alpha", "beta", "CN", "CA", "CY", "CL", "CD", "Cm", "xcp", "status");
+  const bool hinge = std::any_of(r.cases.begin(), r.cases.end(), [](const CaseResult& c) { return c.Ch.has_value(); });
+  out += fmt::format("{:>7} {:>7} {:>7} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>7}{}  {}\n", "mach",
+                     "alpha", "beta", "CN", "CA", "CY", "CL", "CD", "Cm", "xcp",
+                     hinge ? fmt::format(" {:>9}", "Ch") : "", "status");
   for (const auto& c : r.cases) {
     if (c.status != "ok") {
       out += fmt::format("{:>7.3f} {:>7.2f} {:>7.2f}  {}: {}\n", c.mach, c.alpha_deg, c.beta_deg,
@@ -120,9 +127,10 @@ std::string RunResultTable(const Job& job, const RunResult& r) {
       continue;
     }
     out += fmt::format("{:>7.3f} {:>7.2f} {:>7.2f} {:>9.5f} {:>9.5f} {:>9.5f} {:>9.5f} {:>9.5f} "
-                       "{:>9.5f} {:>7.4f}  {}{}\n",
+                       "{:>9.5f} {:>7.4f}{}  {}{}\n",
                        c.mach, c.alpha_deg, c.beta_deg, c.CN, c.CA, c.CY, c.CL, c.CD, c.Cm, c.xcp,
-                       c.status, c.message.empty() ? "" : " (" + c.message + ")");
+                       c.Ch ? fmt::format(" {:>9.5f}", *c.Ch) : "", c.status,
+                       c.message.empty() ? "" : " (" + c.message + ")");
   }
   out += "\nderivatives (per radian, about the moment centre)\n";
   out += fmt::format("{:>7} {:>10} {:>10} {:>8}\n", "mach", "CN_alpha", "Cm_alpha", "xcp");

@@ -107,10 +107,21 @@ SurfaceMesh RevolveProfile(const std::vector<ProfileSegment>& profile, int axial
         for (int j = 0; j < nc; ++j) {
           const int j1 = next(j);
           auto at = [](const std::vector<int>& r, int j) { return r.size() == 1 ? r[0] : r[j]; };
-          // Quads split along (prev j, ring j+1); ordered so that normals point outward. A ring
-          // of one vertex (apex, closed tail) keeps only the triangle with an edge on the other.
-          if (ring.size() > 1) mesh.AddTriangle(at(prev_ring, j), at(ring, j1), at(ring, j), comp);
-          if (prev_ring.size() > 1) mesh.AddTriangle(at(prev_ring, j), at(prev_ring, j1), at(ring, j1), comp);
+          // Quads split along (prev j, ring j+1) in the quadrants where y and z have the same
+          // sign and along the mirrored diagonal (prev j+1, ring j) in the others, so that the
+          // mesh is symmetric about both y = 0 and z = 0 when nc is a multiple of 4 (no quad
+          // straddles a plane): a half body is exactly half of the full one, and alpha -> -alpha
+          // is an exact symmetry. Ordered so that normals point outward. A ring of one vertex
+          // (apex, closed tail) keeps only the triangle with an edge on the other.
+          const double phi_mid = phi_of(j) + (half_body ? kPi : 2 * kPi) / (2 * nc);
+          const int pj = at(prev_ring, j), pj1 = at(prev_ring, j1), rj = at(ring, j), rj1 = at(ring, j1);
+          if ((std::cos(phi_mid) >= 0) == (std::sin(phi_mid) >= 0)) {
+            if (ring.size() > 1) mesh.AddTriangle(pj, rj1, rj, comp);
+            if (prev_ring.size() > 1) mesh.AddTriangle(pj, pj1, rj1, comp);
+          } else {
+            if (prev_ring.size() > 1) mesh.AddTriangle(pj, pj1, rj, comp);
+            if (ring.size() > 1) mesh.AddTriangle(pj1, rj1, rj, comp);
+          }
         }
       }
       prev_ring = std::move(ring);

@@ -99,7 +99,8 @@ constexpr double kLFormMinB = 1e-3;
 // |b| >= kLFormMinB the roots are s = (±g - l1)/b and the midpoint test uses that form too.
 // Vertex values of R^2 are taken directly (ξ^2 - η^2 - h^2 at the vertex), the same number for
 // both edges that share it.
-EdgeResult IntegrateEdge(const LocalPoint2& d1, const LocalPoint2& d2, double h, double& a_out, double& b_out) {
+EdgeResult IntegrateEdge(const LocalPoint2& d1, const LocalPoint2& d2, double h, double& a_out, double& b_out,
+                         LocalPoint2& nu_out) {
   EdgeResult out;
   const double dx = d2.xi - d1.xi, dy = d2.eta - d1.eta, L = std::hypot(dx, dy);
   const double tx = dx / L, ty = dy / L;
@@ -108,6 +109,7 @@ EdgeResult IntegrateEdge(const LocalPoint2& d1, const LocalPoint2& d2, double h,
   const double b = nx * nx - ny * ny;
   a_out = a;
   b_out = b;
+  nu_out = {nx, ny};
   const double g2 = a * a - b * h * h;
   const double g = std::sqrt(std::max(g2, 0.0));  // clipped ends have |l| = g
   const double A = tx * tx - ty * ty, Bq = 2 * (d1.xi * tx - d1.eta * ty), C = d1.xi * d1.xi - d1.eta * d1.eta - h * h;
@@ -187,12 +189,13 @@ LocalTriangleIntegrals IntegrateLocalTriangle(const std::array<LocalPoint2, 3>& 
       out.F1[i] = r.F1[2 - i];
       out.a[i] = r.a[2 - i];
       out.b[i] = r.b[2 - i];
+      out.nu[i] = r.nu[2 - i];
     }
     return out;
   }
   double angle_sum = 0;
   for (int i = 0; i < 3; ++i) {
-    const EdgeResult e = IntegrateEdge(v[i], v[(i + 1) % 3], h, out.a[i], out.b[i]);
+    const EdgeResult e = IntegrateEdge(v[i], v[(i + 1) % 3], h, out.a[i], out.b[i], out.nu[i]);
     out.F1[i] = e.F1;
     angle_sum += e.angle_sum;
     // a F1 -> 0 as a -> 0 (F1 grows only like ln(1/|a|)); avoid 0 * inf when a == 0 exactly.
@@ -261,6 +264,33 @@ SupersonicInfluence SupersonicTriangleInfluence(const Point3& a, const Point3& b
   const LocalTriangleIntegrals li = IntegrateLocalTriangle(loc.v, loc.h);
   out.H1 = f.J * li.H1;
   out.hH3 = li.hH3;
+  return out;
+}
+
+SupersonicSourceGradient SourceGradient(const SupersonicPanelFrame& f, const Point3& a, const Point3& b,
+                                        const Point3& c, const Point3& p, int side) {
+  SupersonicSourceGradient out;
+  out.status = f.status;
+  if (f.status != PanelInclination::kSubinclined) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    out.grad = {nan, nan, nan};
+    out.hH3 = nan;
+    return out;
+  }
+  LocalPosition loc = ToLocal(f, a, b, c, p);
+  if (side != 0) loc.h = 0;
+  const LocalTriangleIntegrals li = IntegrateLocalTriangle(loc.v, loc.h);
+  double A_xi = 0, A_eta = 0;
+  for (int i = 0; i < 3; ++i) {
+    if (li.F1[i] == 0) continue;  // also keeps 0 * inf out for edges parallel to an axis
+    A_xi += li.nu[i].xi * li.F1[i];
+    A_eta += li.nu[i].eta * li.F1[i];
+  }
+  out.hH3 = side != 0 ? -std::numbers::pi * side : li.hH3;
+  const double B2 = f.B * f.B, hs = out.hH3 * f.B / std::sqrt(f.q);
+  const Point3 ge1{f.e1.x, -B2 * f.e1.y, -B2 * f.e1.z}, ge2{f.e2.x, -B2 * f.e2.y, -B2 * f.e2.z};
+  out.grad = {f.J * (-A_xi * ge1.x + A_eta * ge2.x + hs * f.n.x), f.J * (-A_xi * ge1.y + A_eta * ge2.y + hs * f.n.y),
+              f.J * (-A_xi * ge1.z + A_eta * ge2.z + hs * f.n.z)};
   return out;
 }
 

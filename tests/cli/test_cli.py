@@ -87,7 +87,10 @@ class Cli(unittest.TestCase):
             self.assertEqual(p.returncode, 0, f"{job}: {p.stderr}")
             if "[flow]" in job.read_text():
                 p = run("run", str(job))
-                self.assertEqual(p.returncode, 0, f"{job}: {p.stderr}")
+                # 4: finished, some cases failed on purpose (e.g. linear theory past superinclination)
+                self.assertIn(p.returncode, (0, 4), f"{job}: {p.stderr}")
+                if p.returncode == 4:
+                    self.assertIn("cases failed", p.stderr)
 
     def test_mesh_summary_and_vtp(self):
         job = SOURCE / "jobs" / "ckem-bent-nose.toml"
@@ -124,6 +127,69 @@ class Cli(unittest.TestCase):
         self.assertEqual(p.returncode, 2)
         self.assertEqual(p.stdout, "")
         self.assertIn(f"{f.name}:4:", p.stderr)
+
+
+    def write_job(self, text):
+        f = tempfile.NamedTemporaryFile("w", suffix=".toml", delete=False)
+        f.write(text)
+        f.close()
+        return f.name
+
+    def test_linear_panel_job_json_and_cp_vtp(self):
+        name = self.write_job('[body]\nkind = "ogive-cylinder"\nnose_length = 3\ndiameter = 1\n'
+                              'cylinder_length = 2\naxial_panels = 12\ncircumferential_panels = 12\n'
+                              '[flow]\nmach = [1.5, 2]\nalpha_deg = [0, 3]\n[method]\nmodel = "linear"\n')
+        with tempfile.TemporaryDirectory() as d:
+            out = Path(d) / "cp.vtp"
+            p = run("run", name, "--json", "--cp", str(out))
+            self.assertEqual(p.returncode, 0, p.stderr)
+            j = json.loads(p.stdout)
+            self.assertEqual(len(j["cases"]), 4)
+            self.assertEqual(len(j["derivatives"]), 2)
+            for c in j["cases"]:
+                self.assertEqual(c["status"], "ok")
+                self.assertNotIn("Ch", c)  # no hinged component
+            d0 = j["derivatives"][0]
+            self.assertGreater(d0["CN_alpha"], 1.5)
+            self.assertLess(d0["Cm_alpha"], 0)
+            # CN at 3 deg is the derivative times the angle, to first order.
+            self.assertAlmostEqual(j["cases"][1]["CN"] / (d0["CN_alpha"] * 3 * 3.14159265 / 180), 1, delta=0.02)
+            piece = ET.parse(out).getroot().find("PolyData/Piece")
+            names = [a.get("Name") for a in piece.find("CellData")]
+            self.assertEqual(sum(n.startswith("Cp ") for n in names), 4)
+
+    def test_bent_nose_reports_the_hinge_moment(self):
+        name = self.write_job('[body]\nkind = "bent-nose"\nnose_length = 3\ndiameter = 1\ncylinder_length = 3\n'
+                              'nose_deflection_deg = 2\naxial_panels = 16\ncircumferential_panels = 12\n'
+                              '[flow]\nmach = 2\nalpha_deg = [-2, 0]\n')
+        p = run("run", name, "--json")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        cases = json.loads(p.stdout)["cases"]
+        self.assertTrue(all("Ch" in c for c in cases))
+        # At alpha = 0 the nose-up bend lifts the nose: a positive (nose-up) normal force on it.
+        self.assertGreater(cases[1]["CN"], 0)
+        self.assertNotEqual(cases[1]["Ch"], 0)
+
+    def test_superinclined_panels_fail_the_case_with_the_mach_line(self):
+        name = self.write_job('[body]\nkind = "cone"\nhalf_angle_deg = 10\naxial_panels = 6\n'
+                              'circumferential_panels = 12\n[flow]\nmach = [2, 6]\n[method]\nmodel = "linear"\n')
+        p = run("run", name, "--json")
+        self.assertEqual(p.returncode, 4, p.stderr)
+        j = json.loads(p.stdout)
+        self.assertEqual([c["status"] for c in j["cases"]], ["ok", "failed"])
+        self.assertIn(f"{name}:7:", j["cases"][1]["message"])
+        self.assertIn("below M = 5.", j["cases"][1]["message"])
+        self.assertIn("superinclined", p.stderr)
+
+    def test_bad_panel_job_keys_exit_2_with_line(self):
+        for text, line in [('[body]\nkind = "cone"\nhalf_angle_deg = 10\n[flow]\nmach = 2\n[method]\npressure = "exact"\n', 7),
+                           ('[body]\nkind = "cone"\nhalf_angle_deg = 10\n[flow]\nmach = 2\n[method]\nbase_pressure = "x"\n', 7),
+                           ('[body]\nkind = "cone"\nhalf_angle_deg = 10\n[flow]\nmach = 2\n[output]\ncpp = "a.vtp"\n', 7)]:
+            name = self.write_job(text)
+            p = run("run", name, "--json")
+            self.assertEqual(p.returncode, 2, p.stderr)
+            self.assertEqual(p.stdout, "")
+            self.assertIn(f"{name}:{line}:", p.stderr)
 
 
 if __name__ == "__main__":

@@ -13,8 +13,10 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
+// The exact cone model unless the text names another.
 Job ConeJob(const std::string& flow_and_more) {
-  return ParseJobText("[body]\nkind = \"cone\"\nhalf_angle_deg = 10\nlength = 2.0\n" + flow_and_more, "t.toml");
+  const std::string method = flow_and_more.find("[method]") == std::string::npos ? "[method]\nmodel = \"cone-exact\"\n" : "";
+  return ParseJobText("[body]\nkind = \"cone\"\nhalf_angle_deg = 10\nlength = 2.0\n" + flow_and_more + method, "t.toml");
 }
 
 TEST(ConeCases, PitchSignsAndFirstOrderLinearity) {

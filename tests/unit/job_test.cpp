@@ -109,7 +109,9 @@ TEST(Job, BodyKindsAndTheirKeys) {
 TEST(Job, ConeModelsNeedAConeAndGeometryJobsNeedNoFlow) {
   const std::string ogive = "[body]\nkind = \"ogive-cylinder\"\nnose_length = 3\ndiameter = 1\n";
   EXPECT_NO_THROW(ParseJobText(ogive, "g.toml", JobPurpose::kGeometry));
-  EXPECT_NE(ErrorOf(ogive + "[flow]\nmach = 2\n").find("needs [body] kind = \"cone\""), std::string::npos);
+  EXPECT_NE(ErrorOf(ogive + "[flow]\nmach = 2\n[method]\nmodel = \"cone-exact\"\n").find("needs [body] kind = \"cone\""),
+            std::string::npos);
+  EXPECT_NO_THROW(ParseJobText(ogive + "[flow]\nmach = 2\n", "r.toml"));  // the default model is "linear"
   EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n").find("[flow]"), std::string::npos);  // run needs flow
 }
 

@@ -700,3 +700,62 @@ TEST(SupersonicInfluence, ClassifiesInclinationAndFrame) {
 
 }  // namespace
 }  // namespace hypan::kernels
+
+namespace hypan::kernels {
+namespace {
+
+// ∇_P H1 (edge form) against central differences of H1, which the oracle above verifies:
+// random subinclined triangles and points at M 1.2-4, including points beside and near the plane.
+TEST(SourceGradient, MatchesCentralDifferencesOfH1) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(-1, 1);
+  int checked = 0;
+  double worst = 0;
+  for (int t = 0; t < 1500; ++t) {
+    const double M = 1.2 + 2.8 * std::abs(U(rng)), B = std::sqrt(M * M - 1);
+    const Point3 a{U(rng), U(rng), U(rng)}, b{U(rng), U(rng), U(rng)}, c{U(rng), U(rng), U(rng)};
+    const Point3 p{3 + U(rng), 0.3 * U(rng), 0.3 * U(rng)};
+    const SupersonicPanelFrame f = MakeSupersonicPanelFrame(a, b, c, B);
+    if (f.status != PanelInclination::kSubinclined || f.q < 0.05) continue;
+    const SupersonicSourceGradient g = SourceGradient(f, a, b, c, p);
+    const double h = 1e-6;
+    const double an[3] = {g.grad.x, g.grad.y, g.grad.z};
+    double scale = 1e-3, err = 0;
+    for (int k = 0; k < 3; ++k) {
+      Point3 pp = p, pm = p;
+      (&pp.x)[k] += h;
+      (&pm.x)[k] -= h;
+      const double fd = (SupersonicTriangleInfluence(a, b, c, pp, B).H1 - SupersonicTriangleInfluence(a, b, c, pm, B).H1) / (2 * h);
+      err = std::max(err, std::abs(fd - an[k]));
+      scale = std::max(scale, std::abs(an[k]));
+    }
+    worst = std::max(worst, err / scale);
+    ++checked;
+  }
+  EXPECT_GT(checked, 500);
+  // Central differences at h = 1e-6 carry ~1e-9 truncation and round-off; a point within h of
+  // a Mach wave of a vertex (where ∇H1 is singular) costs more: measured worst 2.3e-6.
+  EXPECT_LT(worst, 2e-5);
+}
+
+TEST(SourceGradient, OneSidedLimitsOnThePanelJumpByTheSourceDensity) {
+  // Conormal derivative of H1 just above minus just below a control point: hH3 jumps by -2π.
+  const double B = 2.0;
+  const Point3 a{0, 0, 0}, b{1, 0.3, 0.05}, c{1, -0.3, -0.02};
+  const SupersonicPanelFrame f = MakeSupersonicPanelFrame(a, b, c, B);
+  ASSERT_EQ(f.status, PanelInclination::kSubinclined);
+  const Point3 centroid{2.0 / 3, 0.0, 0.01};
+  const auto up = SourceGradient(f, a, b, c, centroid, +1), down = SourceGradient(f, a, b, c, centroid, -1);
+  const Point3 cn{-B * B * f.n.x, f.n.y, f.n.z};  // the conormal
+  const double jump = cn.x * (up.grad.x - down.grad.x) + cn.y * (up.grad.y - down.grad.y) + cn.z * (up.grad.z - down.grad.z);
+  EXPECT_NEAR(jump, -2 * std::numbers::pi, 1e-12);
+  // Tangential components are continuous across the sheet.
+  const Point3 off{centroid.x + 1e-9 * f.n.x, centroid.y + 1e-9 * f.n.y, centroid.z + 1e-9 * f.n.z};
+  const auto near = SourceGradient(f, a, b, c, off);
+  EXPECT_NEAR(near.hH3, up.hH3, 1e-6);
+  EXPECT_NEAR(near.grad.x, up.grad.x, 1e-6);
+  EXPECT_NEAR(near.grad.y, up.grad.y, 1e-6);
+}
+
+}  // namespace
+}  // namespace hypan::kernels

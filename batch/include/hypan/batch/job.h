@@ -19,6 +19,7 @@ class JobError : public std::runtime_error {
 
 struct FlowSpec {
   std::vector<double> mach;
+  std::string mach_location;  // "FILE:LINE:COL" of the mach key, for messages about a Mach number
   std::vector<double> alpha_deg{0.0};
   std::vector<double> beta_deg{0.0};
   std::vector<double> k{0.0};
@@ -31,8 +32,18 @@ struct ReferenceSpec {
   std::array<double, 3> moment_center{0.0, 0.0, 0.0};
 };
 
+enum class BasePressure { kNone, kVacuum, kValue };
+
 struct MethodSpec {
-  std::string model = "cone-exact";
+  std::string model = "linear";
+  std::string pressure = "isentropic";  // linear, slender-body, second-order, isentropic
+  // Loads on the base component: none (forebody only), the vacuum limit, or a given Cp.
+  BasePressure base_pressure = BasePressure::kNone;
+  double base_cp = 0;
+};
+
+struct OutputSpec {
+  std::string cp_vtp;  // panel Cp of every case as a .vtp file ("" = none); --cp overrides
 };
 
 struct Job {
@@ -42,6 +53,7 @@ struct Job {
   FlowSpec flow;
   ReferenceSpec reference;
   MethodSpec method;
+  OutputSpec output;
 };
 
 // kRun: everything `hypan run` needs ([flow], a model that fits the body). kGeometry: only
@@ -52,7 +64,9 @@ Job ParseJobFile(const std::string& path, JobPurpose purpose = JobPurpose::kRun)
 Job ParseJobText(const std::string& text, const std::string& source_name,
                  JobPurpose purpose = JobPurpose::kRun);
 
-// The models `hypan run` accepts today.
+// The models `hypan run` accepts today; the cone models need [body] kind = "cone".
 const std::vector<std::string>& KnownModels();
+const std::vector<std::string>& KnownPressureRules();
+bool IsConeModel(const std::string& model);
 
 }  // namespace hypan::batch

@@ -2,6 +2,7 @@
 // `hypan mesh` outputs: the geometric summary (table / JSON) and the paneled surface as a VTK
 // XML PolyData file (.vtp) for ParaView.
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -14,7 +15,12 @@ std::string MeshSummaryTable(const engine::SurfaceMesh& mesh, const engine::Mesh
 
 // Points, triangles and per-panel normal, area and component id; written to a temporary file
 // and renamed, so a reader never sees a partial file. Throws std::runtime_error naming the path.
-void WriteVtp(const engine::SurfaceMesh& mesh, const std::string& path);
+// `cell_arrays` adds named per-panel scalars (e.g. the Cp of each case).
+struct CellArray {
+  std::string name;
+  const std::vector<double>* values;
+};
+void WriteVtp(const engine::SurfaceMesh& mesh, const std::string& path, const std::vector<CellArray>& cell_arrays = {});
 
 // Writes `text` to `path` atomically (temporary file in the same folder, then rename).
 void WriteFileAtomically(const std::string& path, const std::string& text);

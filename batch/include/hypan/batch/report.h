@@ -4,7 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "hypan/batch/cone_cases.h"
+#include "hypan/batch/job.h"
+#include "hypan/batch/run_result.h"
 #include "hypan/engine/cone_theory.h"
 
 namespace hypan::batch {

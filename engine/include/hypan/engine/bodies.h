@@ -53,7 +53,7 @@ struct ProfileSegment {
 
 // Revolves the profile: axial stations shared among segments by arc length and turning angle
 // (half each) and clustered toward both segment ends (apex, slope discontinuities), rings of `circumferential` vertices,
-// quads split along one diagonal direction, a fan at r = 0, and an optional flat base.
+// quads split by diagonals mirrored across y = 0 and z = 0 (a symmetric mesh when circumferential is a multiple of 4), a fan at r = 0, and an optional flat base.
 // `segment_first_vertex`, if given, receives the index of each segment's first new vertex.
 // `half_body` keeps y >= 0 only (circumferential_panels is the full-body count, even).
 SurfaceMesh RevolveProfile(const std::vector<ProfileSegment>& profile, int axial_panels,

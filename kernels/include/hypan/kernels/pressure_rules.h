@@ -1,7 +1,9 @@
 #pragma once
-// Pressure coefficient from the perturbation velocity (per unit free-stream speed, in wind axes:
-// u along the free stream), by the linear, slender-body, second-order or isentropic rule, with
-// the vacuum limit Cp >= -2/(gamma M^2) enforced and flagged.
+// Pressure coefficient from the perturbation velocity (u, v, w) per unit free-stream speed U,
+// relative to the reference velocity U x̂ of the linearisation (x: the compressibility axis; the
+// total velocity is U(1 + u, v, w)), by the linear, slender-body, second-order or isentropic
+// rule, with the vacuum limit Cp >= -2/(gamma M^2) enforced and flagged. The second-order rule
+// is the isentropic one expanded to second order in (u, v, w); docs/steady-linear.md.
 #include <algorithm>
 #include <cmath>
 
@@ -41,6 +43,44 @@ inline PressureValue PressureCoefficient(PressureRule rule, double u, double v, 
   const double vac = VacuumCp(mach, gamma);
   if (!(cp >= vac)) return {vac, true};  // also catches NaN
   return {cp, false};
+}
+
+// Cp and its partial derivatives with respect to u, v, w (zero where the vacuum limit holds), for
+// derivatives by the chain rule: the velocity is linear in alpha, the rules are not.
+struct PressureGradient {
+  PressureValue value;
+  double d_u = 0, d_v = 0, d_w = 0;
+};
+
+inline PressureGradient PressureCoefficientGradient(PressureRule rule, double u, double v, double w, double mach,
+                                                    double gamma) {
+  PressureGradient g;
+  g.value = PressureCoefficient(rule, u, v, w, mach, gamma);
+  if (g.value.vacuum_limited) return g;
+  const double m2 = mach * mach;
+  switch (rule) {
+    case PressureRule::kLinear:
+      g.d_u = -2;
+      break;
+    case PressureRule::kSlenderBody:
+      g = {g.value, -2, -2 * v, -2 * w};
+      break;
+    case PressureRule::kSecondOrder:
+      g = {g.value, -2 - 2 * (1 - m2) * u, -2 * v, -2 * w};
+      break;
+    case PressureRule::kIsentropic: {
+      // Cp = 2/(g M^2) (base^(g/(g-1)) - 1), base = 1 + (g-1)/2 M^2 (1 - |V|^2):
+      // dCp/d|V|^2 = -base^(1/(g-1)), d|V|^2 = 2(1+u) du + 2v dv + 2w dw.
+      const double speed2 = (1 + u) * (1 + u) + v * v + w * w;
+      const double base = 1 + 0.5 * (gamma - 1) * m2 * (1 - speed2);
+      const double d_speed2 = -std::pow(base, 1 / (gamma - 1));
+      g.d_u = 2 * (1 + u) * d_speed2;
+      g.d_v = 2 * v * d_speed2;
+      g.d_w = 2 * w * d_speed2;
+      break;
+    }
+  }
+  return g;
 }
 
 }  // namespace hypan::kernels

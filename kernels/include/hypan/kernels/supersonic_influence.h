@@ -51,8 +51,12 @@ struct LocalTriangleIntegrals {
   std::array<double, 3> F1{};  // ∫ ds / R over the DoD part of edge i (local arc length)
   std::array<double, 3> a{};   // signed distance to edge i's line, > 0 when P's projection is inside
   std::array<double, 3> b{};   // edge parameter ν_ξ^2 - ν_η^2: > 0 supersonic, < 0 subsonic edge
+  std::array<LocalPoint2, 3> nu{};  // outward unit normal of edge i in (ξ, η)
 };
 // Satisfies H1 = Σ a_i F1_i + h·hH3 by construction (method.md §2.4 with k = 1).
+// In-plane derivatives: translating the triangle by δ along a unit in-plane direction e (P and
+// its cone fixed) changes H1 by δ Σ_i (ν_i·e) F1_i — the cone is fixed, so only the edges move,
+// and 1/R is integrable along them.
 LocalTriangleIntegrals IntegrateLocalTriangle(const std::array<LocalPoint2, 3>& v, double h);
 
 struct SupersonicPanelFrame {
@@ -81,5 +85,19 @@ struct SupersonicInfluence {
 };
 SupersonicInfluence SupersonicTriangleInfluence(const Point3& a, const Point3& b, const Point3& c, const Point3& p,
                                                 double B);
+
+// The gradient of H1 with respect to the receiving point P, in physical axes (the velocity
+// influence of a unit source density is -∇H1/2π). Moving P moves every vertex by the opposite
+// local displacement, so with A = Σ ν_i F1_i (the translation derivative above)
+//   ∇_P H1 = J [-A_ξ G e1 + A_η G e2 + hH3 (B/√q) n],   G = diag(1, -B^2, -B^2).
+// `side`: 0 evaluates hH3 at P as given; +1 / -1 put P on the panel (h = 0) and take the
+// one-sided limit above / below it (P's projection must be inside the panel: a control point).
+struct SupersonicSourceGradient {
+  PanelInclination status = PanelInclination::kDegenerate;
+  Point3 grad{0, 0, 0};  // ∇_P H1
+  double hH3 = 0;
+};
+SupersonicSourceGradient SourceGradient(const SupersonicPanelFrame& frame, const Point3& a, const Point3& b,
+                                        const Point3& c, const Point3& p, int side = 0);
 
 }  // namespace hypan::kernels

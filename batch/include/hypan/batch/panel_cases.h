@@ -1,0 +1,23 @@
+#pragma once
+// Runs a job with a panel model ("linear"): the body is paneled once; per Mach number the
+// influence matrix is assembled and factored once and every (alpha, beta) is a right-hand-side
+// combination. A failing Mach number or case is recorded with its reason, never fatal.
+#include <functional>
+#include <string>
+
+#include "hypan/batch/job.h"
+#include "hypan/batch/run_result.h"
+
+namespace hypan::batch {
+
+struct PanelRunOptions {
+  bool keep_cp = false;  // fill RunResult::cp_fields
+  std::string cp_vtp;    // write the mesh with every case's Cp (and panel components) here
+  // Progress and diagnostics (one line per Mach number), e.g. to a log; may be empty.
+  std::function<void(const std::string&)> log;
+};
+
+// Throws JobError for a cone model, engine::InputError for a body that cannot be paneled.
+RunResult RunPanelJob(const Job& job, const PanelRunOptions& options = {});
+
+}  // namespace hypan::batch

@@ -1,0 +1,53 @@
+#pragma once
+// What `hypan run` produces, whatever the model: one row per case, one derivatives row per
+// (mach, k), and optionally the panel pressures of every case.
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hypan::batch {
+
+// Body-axis loads: x downstream, y starboard, z up. CN along +z, CA along +x, CY along +y;
+// Cm nose-up, Cn nose-right, Cl right-wing-down (the usual missile/aircraft senses).
+struct CaseResult {
+  double mach = 0, alpha_deg = 0, beta_deg = 0, k = 0;
+  std::string status = "ok";  // "ok" or "failed"
+  std::string message;
+  double CN = 0, CA = 0, CY = 0, CL = 0, CD = 0, Cm = 0, Cn = 0, Cl = 0, xcp = 0;
+  std::optional<double> Ch;  // hinge moment of the hinged component (bent nose), nose-up positive
+};
+
+// Per-radian static derivatives about the moment centre; xcp from the apex over L_ref.
+struct DerivativeRow {
+  double mach = 0, k = 0;
+  std::string status = "ok";
+  std::string message;
+  double CN_alpha = 0, Cm_alpha = 0, xcp = 0;
+};
+
+// Panel pressure coefficients of one case (panel models only), in the mesh's panel order.
+struct CpField {
+  std::string name;  // e.g. "Cp M=3 alpha=2 beta=0"
+  std::vector<double> cp;
+};
+
+struct RunResult {
+  std::vector<CaseResult> cases;
+  std::vector<DerivativeRow> derivatives;
+  double reference_area = 0, reference_length = 0;
+  std::vector<CpField> cp_fields;  // filled when asked for
+};
+
+// A case row holding its inputs; failed with the reason of its (mach, k) row when that failed.
+inline CaseResult StartCase(double mach, double alpha_deg, double beta_deg, double k, const DerivativeRow& d) {
+  CaseResult r;
+  r.mach = mach;
+  r.alpha_deg = alpha_deg;
+  r.beta_deg = beta_deg;
+  r.k = k;
+  r.status = d.status;
+  if (d.status != "ok") r.message = d.message;
+  return r;
+}
+
+}  // namespace hypan::batch

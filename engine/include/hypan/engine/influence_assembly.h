@@ -1,0 +1,49 @@
+#pragma once
+// Steady velocity influence of constant-source triangles on the panels' control points
+// (centroids, outer side), for the source (Neumann, mass-flux) formulation of
+// docs/steady-linear.md. Only pairs in the Mach-cone domain of dependence are evaluated; every
+// other coefficient is exactly zero and absent from the sparse pattern.
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "hypan/engine/block_solver.h"
+#include "hypan/engine/cone_linear.h"
+#include "hypan/engine/domain_of_dependence.h"
+#include "hypan/engine/panels.h"
+
+namespace hypan::engine {
+
+// A source sheet of density σ (the jump of the conormal derivative of φ across it) has the
+// potential φ = -(1/2π) ∫∫ σ dS / R. Its velocity at control point i, per unit σ_j, is
+// -(1/2π) ∇H1_j(P_i); the matrices hold its components along the boundary condition's vector
+// w_i (TangencyVector) and along the panel's tangents t1_i, t2_i.
+// The panel's own term is its outer-side limit. A half body (mirror_y) adds each panel's
+// mirror image to its column (same strength: a symmetric flow).
+struct InfluenceMatrices {
+  SparseRows normalwash;                         // w_i · v_ij
+  std::vector<double> tangent1, tangent2;        // t1_i · v_ij, t2_i · v_ij in normalwash's pattern
+  std::size_t evaluations = 0;                   // kernel calls (panel, point) made
+};
+
+// The tangency condition reads w·(∇φ + a) = -n_x for the free-stream perturbation
+// a = V_inf/U - x̂ (x̂: the compressibility axis), with w = n (exact tangency of the velocity),
+// ((1 - M^2) n_x, n_y, n_z) (the linearised mass flux) or (0, n_y, n_z) (radial velocity, the
+// classical slender form); the same variants as the closed-form cone (cone_linear.h).
+Eigen::Vector3d TangencyVector(LinearBoundaryCondition bc, const Eigen::Vector3d& n, double mach);
+
+// `active[j]` == 0 marks panels without singularities or control points (the base): their rows
+// hold a unit diagonal only, their columns nothing. Throws SuperinclinedError if an active
+// panel is not subinclined at this Mach number (the caller normally checks first).
+InfluenceMatrices AssembleSteadyInfluence(const Panels& panels, std::span<const char> active, double mach,
+                                          LinearBoundaryCondition bc, DodMethod method = DodMethod::kEmbreeBvh);
+
+// The reference: every (point, panel) pair evaluated with the kernel, no domain of dependence.
+// Dense, for tests on small meshes.
+struct DenseInfluence {
+  Eigen::MatrixXd normalwash, tangent1, tangent2;
+};
+DenseInfluence AssembleSteadyInfluenceDense(const Panels& panels, std::span<const char> active, double mach,
+                                            LinearBoundaryCondition bc);
+
+}  // namespace hypan::engine

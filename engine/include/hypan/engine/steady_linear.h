@@ -1,0 +1,84 @@
+#pragma once
+// The steady linear supersonic panel method (paper Eqs. 5-11 at k = 0): constant-source
+// triangles, linearised tangency at the centroids (a Neumann problem), the Mach-cone domain of
+// dependence, the block-triangular solver, surface velocities from the influence sums and the
+// selectable pressure rules. Formulation, conventions and decisions:
+// docs/steady-linear.md.
+//
+// The matrix depends on the geometry and the Mach number only; the flow angles enter through
+// four basis right-hand sides solved once, so every (alpha, beta) and their derivatives cost a
+// linear combination.
+#include <array>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "hypan/engine/block_solver.h"
+#include "hypan/engine/cone_linear.h"
+#include "hypan/engine/domain_of_dependence.h"
+#include "hypan/engine/panels.h"
+#include "hypan/kernels/pressure_rules.h"
+
+namespace hypan::engine {
+
+struct SteadyLinearOptions {
+  kernels::PressureRule pressure = kernels::PressureRule::kIsentropic;
+  // Exact tangency by default: the mass-flux form amplifies the solution without bound as a
+  // panel approaches Mach inclination (docs/steady-linear.md).
+  LinearBoundaryCondition boundary_condition = LinearBoundaryCondition::kExactTangency;
+  double gamma = 1.4;
+  DodMethod dod = DodMethod::kEmbreeBvh;
+  // Components without singularities or control points. A base faces the stream (superinclined
+  // at every Mach number) and lies downstream of every other control point, so leaving it out
+  // changes nothing upstream; its pressure is a loads option (docs/steady-linear.md).
+  std::vector<std::string> passive_components{"base"};
+};
+
+// One flow condition on the surface. Passive panels hold Cp = 0 and zero derivatives.
+struct SteadySurfaceFlow {
+  double alpha = 0, beta = 0;  // [rad]
+  std::vector<double> cp, cp_alpha, cp_beta;   // per panel; d/d(alpha), d/d(beta) per radian
+  std::vector<Eigen::Vector3d> perturbation;  // (u, v, w) per panel: total velocity / U - x̂
+  std::size_t vacuum_panels = 0;              // panels where the rule hit the vacuum limit
+};
+
+struct SteadyLinearStatistics {
+  std::size_t panels = 0, active_panels = 0, nonzeros = 0, evaluations = 0;
+  BlockStatistics blocks;
+};
+
+// Mach number below which every panel of `active` is subinclined: min over them of 1/|n_x|
+// (infinity if none faces the stream).
+double AdmissibleMach(const Panels& panels, std::span<const char> active);
+
+class SteadyLinearModel {
+ public:
+  // Assembles and factors. Throws InputError (M <= 1, no active panel, bad options) and
+  // SuperinclinedError naming the steepest panel and the admissible Mach number. `panels` must
+  // outlive the model.
+  SteadyLinearModel(const Panels& panels, double mach, const SteadyLinearOptions& options = {});
+
+  // Throws InputError("beta") for beta != 0 on a half body.
+  SteadySurfaceFlow Solve(double alpha, double beta) const;
+
+  double mach() const { return mach_; }
+  const Panels& panels() const { return *panels_; }
+  const std::vector<char>& active() const { return active_; }
+  const SteadyLinearStatistics& statistics() const { return stats_; }
+  // Source densities (per U) of the basis problems: thickness (k = 0) and unit free-stream
+  // perturbations a = V_inf/U - x̂ along x, y, z (k = 1..3); and their velocities ∇φ per panel.
+  const std::array<Eigen::VectorXd, 4>& basis_sources() const { return sigma_; }
+  const std::array<std::vector<Eigen::Vector3d>, 4>& basis_velocities() const { return velocity_; }
+
+ private:
+  const Panels* panels_;
+  double mach_;
+  SteadyLinearOptions options_;
+  std::vector<char> active_;
+  std::array<Eigen::VectorXd, 4> sigma_;
+  std::array<std::vector<Eigen::Vector3d>, 4> velocity_;  // ∇φ per panel of each basis problem
+  SteadyLinearStatistics stats_;
+};
+
+}  // namespace hypan::engine

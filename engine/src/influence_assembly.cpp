@@ -1,0 +1,176 @@
+#include "hypan/engine/influence_assembly.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "hypan/engine/errors.h"
+#include "hypan/kernels/supersonic_influence.h"
+
+namespace hypan::engine {
+namespace {
+
+using kernels::Point3;
+
+constexpr double kInv2Pi = 0.5 / std::numbers::pi;
+
+struct PanelGeometry {
+  std::vector<kernels::SupersonicPanelFrame> frames;  // active panels only; others default
+  std::vector<std::array<Point3, 3>> vertices;
+  std::vector<std::array<Eigen::Vector3d, 3>> receivers;  // rows c_i, t1_i, t2_i
+};
+
+Point3 At(const std::array<AlignedDoubles, 3>& soa, std::size_t i) { return {soa[0][i], soa[1][i], soa[2][i]}; }
+Eigen::Vector3d AtE(const std::array<AlignedDoubles, 3>& soa, std::size_t i) {
+  return {soa[0][i], soa[1][i], soa[2][i]};
+}
+
+PanelGeometry Prepare(const Panels& p, std::span<const char> active, double mach, LinearBoundaryCondition bc) {
+  if (active.size() != p.count)
+    throw InputError("active", fmt::format("{} flags for {} panels", active.size(), p.count));
+  if (!(mach > 1)) throw InputError("mach", fmt::format("the supersonic kernel needs M > 1 (got {})", mach));
+  const double B = std::sqrt(mach * mach - 1);
+  PanelGeometry g;
+  g.frames.resize(p.count);
+  g.vertices.resize(p.count);
+  g.receivers.resize(p.count);
+  for (std::size_t j = 0; j < p.count; ++j) {
+    g.vertices[j] = {At(p.v0, j), At(p.v1, j), At(p.v2, j)};
+    const Eigen::Vector3d n = AtE(p.normal, j);
+    g.receivers[j] = {TangencyVector(bc, n, mach), AtE(p.tangent1, j), AtE(p.tangent2, j)};
+    if (!active[j]) continue;
+    const auto& v = g.vertices[j];
+    g.frames[j] = kernels::MakeSupersonicPanelFrame(v[0], v[1], v[2], B);
+    if (g.frames[j].status != kernels::PanelInclination::kSubinclined)
+      throw SuperinclinedError(fmt::format("panel {} is not subinclined at M = {} (1 - M^2 n_x^2 = {:.3g})", j,
+                                           mach, g.frames[j].q),
+                               1.0 / std::max(std::abs(g.frames[j].n.x), 1e-300));
+  }
+  return g;
+}
+
+// Velocity per unit source density of panel j at x; `self`: x is j's own control point, outer side.
+Eigen::Vector3d Velocity(const PanelGeometry& g, std::size_t j, const Point3& x, bool self) {
+  const auto& v = g.vertices[j];
+  const kernels::SupersonicSourceGradient s = kernels::SourceGradient(g.frames[j], v[0], v[1], v[2], x, self ? 1 : 0);
+  return -kInv2Pi * Eigen::Vector3d(s.grad.x, s.grad.y, s.grad.z);
+}
+
+Point3 Mirror(const Point3& x) { return {x.x, -x.y, x.z}; }
+// The image of panel j acting on x is panel j acting on the image of x, reflected back.
+Eigen::Vector3d MirrorVelocity(const PanelGeometry& g, std::size_t j, const Point3& x) {
+  Eigen::Vector3d u = Velocity(g, j, Mirror(x), false);
+  u.y() = -u.y();
+  return u;
+}
+
+}  // namespace
+
+Eigen::Vector3d TangencyVector(LinearBoundaryCondition bc, const Eigen::Vector3d& n, double mach) {
+  switch (bc) {
+    case LinearBoundaryCondition::kMassFlux:
+      return {(1 - mach * mach) * n.x(), n.y(), n.z()};
+    case LinearBoundaryCondition::kRadialVelocity:
+      return {0, n.y(), n.z()};
+    case LinearBoundaryCondition::kExactTangency:
+      break;
+  }
+  return n;
+}
+
+InfluenceMatrices AssembleSteadyInfluence(const Panels& p, std::span<const char> active, double mach,
+                                          LinearBoundaryCondition bc, DodMethod method) {
+  const PanelGeometry g = Prepare(p, active, mach, bc);
+  const std::size_t n = p.count;
+
+  std::vector<Eigen::Vector3d> points(n);
+  for (std::size_t i = 0; i < n; ++i) points[i] = p.Centroid(i);
+  const DomainOfDependence dod(p, FreeStream{mach, 0.0, 0.0}, method);
+  const DodResult direct = dod.Query(points);
+  DodResult mirrored;
+  if (p.mirror_y) mirrored = dod.QueryMirrorImages(points);
+
+  // Pattern: an active row holds the active panels of its cone and of its mirror cone (merged,
+  // ascending) and its own diagonal; a passive row only the diagonal.
+  InfluenceMatrices out;
+  SparseRows& A = out.normalwash;
+  A.n = n;
+  std::vector<int> row;
+  for (std::size_t i = 0; i < n; ++i) {
+    row.assign(1, static_cast<int>(i));
+    if (active[i]) {
+      for (int j : direct.Of(i))
+        if (active[j]) row.push_back(j);
+      if (p.mirror_y)
+        for (int j : mirrored.Of(i))
+          if (active[j]) row.push_back(j);
+    }
+    std::sort(row.begin(), row.end());
+    row.erase(std::unique(row.begin(), row.end()), row.end());
+    A.cols.insert(A.cols.end(), row.begin(), row.end());
+    A.offsets.push_back(A.cols.size());
+  }
+  A.values.assign(A.cols.size(), 0.0);
+  out.tangent1.assign(A.cols.size(), 0.0);
+  out.tangent2.assign(A.cols.size(), 0.0);
+
+  std::size_t evaluations = 0;
+#pragma omp parallel for schedule(dynamic, 16) reduction(+ : evaluations)
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t begin = A.offsets[i], end = A.offsets[i + 1];
+    if (!active[i]) {
+      A.values[begin] = 1.0;  // passive row: sigma_i = 0
+      continue;
+    }
+    const Point3 x = At(p.centroid, i);
+    const auto in_cone = direct.Of(i);
+    const auto in_mirror = p.mirror_y ? mirrored.Of(i) : std::span<const int>{};
+    const auto& r = g.receivers[i];
+    for (std::size_t k = begin; k < end; ++k) {
+      const int j = A.cols[k];
+      Eigen::Vector3d u = Eigen::Vector3d::Zero();
+      if (j == static_cast<int>(i) || std::binary_search(in_cone.begin(), in_cone.end(), j)) {
+        u += Velocity(g, j, x, j == static_cast<int>(i));
+        ++evaluations;
+      }
+      if (std::binary_search(in_mirror.begin(), in_mirror.end(), j)) {
+        u += MirrorVelocity(g, j, x);
+        ++evaluations;
+      }
+      A.values[k] = r[0].dot(u);
+      out.tangent1[k] = r[1].dot(u);
+      out.tangent2[k] = r[2].dot(u);
+    }
+  }
+  out.evaluations = evaluations;
+  return out;
+}
+
+DenseInfluence AssembleSteadyInfluenceDense(const Panels& p, std::span<const char> active, double mach,
+                                            LinearBoundaryCondition bc) {
+  const PanelGeometry g = Prepare(p, active, mach, bc);
+  const auto n = static_cast<Eigen::Index>(p.count);
+  DenseInfluence out{Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, n), Eigen::MatrixXd::Zero(n, n)};
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (!active[i]) {
+      out.normalwash(i, i) = 1;
+      continue;
+    }
+    const Point3 x = At(p.centroid, static_cast<std::size_t>(i));
+    const auto& r = g.receivers[static_cast<std::size_t>(i)];
+    for (Eigen::Index j = 0; j < n; ++j) {
+      if (!active[j]) continue;
+      const auto jj = static_cast<std::size_t>(j);
+      Eigen::Vector3d u = Velocity(g, jj, x, i == j);
+      if (p.mirror_y) u += MirrorVelocity(g, jj, x);
+      out.normalwash(i, j) = r[0].dot(u);
+      out.tangent1(i, j) = r[1].dot(u);
+      out.tangent2(i, j) = r[2].dot(u);
+    }
+  }
+  return out;
+}
+
+}  // namespace hypan::engine

@@ -1,0 +1,161 @@
+#include "hypan/engine/steady_linear.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Dense>
+#include <fmt/format.h>
+
+#include "hypan/engine/errors.h"
+#include "hypan/engine/influence_assembly.h"
+
+namespace hypan::engine {
+namespace {
+
+// Below this 1 - M^2 n_x^2 a panel counts as Mach-inclined: its local map is singular.
+constexpr double kMinInclinationMargin = 1e-8;
+
+std::vector<char> ActiveFlags(const Panels& p, const std::vector<std::string>& passive) {
+  std::vector<char> active(p.count, 1);
+  for (std::size_t i = 0; i < p.count; ++i) {
+    const std::string& name = p.component_names.at(static_cast<std::size_t>(p.component[i]));
+    if (std::find(passive.begin(), passive.end(), name) != passive.end()) active[i] = 0;
+  }
+  return active;
+}
+
+}  // namespace
+
+double AdmissibleMach(const Panels& p, std::span<const char> active) {
+  double m = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < p.count; ++i)
+    if (active[i] && p.normal[0][i] != 0) m = std::min(m, 1.0 / std::abs(p.normal[0][i]));
+  return m;
+}
+
+SteadyLinearModel::SteadyLinearModel(const Panels& panels, double mach, const SteadyLinearOptions& options)
+    : panels_(&panels), mach_(mach), options_(options) {
+  const Panels& p = panels;
+  if (!std::isfinite(mach) || mach <= 1)
+    throw InputError("mach", fmt::format("the linear supersonic method needs M > 1 (got {})", mach));
+  if (!(options.gamma > 1)) throw InputError("gamma", "gamma must be > 1");
+  active_ = ActiveFlags(p, options.passive_components);
+  const std::size_t n = p.count;
+  stats_.panels = n;
+  stats_.active_panels = static_cast<std::size_t>(std::count(active_.begin(), active_.end(), 1));
+  if (stats_.active_panels == 0) throw InputError("mesh", "no panel carries singularities (all are passive)");
+
+  // Superinclination: report the steepest active panel and where the geometry becomes admissible.
+  const double m2 = mach * mach;
+  std::size_t bad = 0, worst = n;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!active_[i]) continue;
+    const double q = 1 - m2 * p.normal[0][i] * p.normal[0][i];
+    if (q <= kMinInclinationMargin) {
+      ++bad;
+      if (worst == n || std::abs(p.normal[0][i]) > std::abs(p.normal[0][worst])) worst = i;
+    }
+  }
+  if (bad) {
+    const Eigen::Vector3d c = p.Centroid(worst);
+    const double admissible = AdmissibleMach(p, active_);
+    throw SuperinclinedError(
+        fmt::format("{} of {} panels are superinclined or Mach-inclined at M = {} (their normal makes "
+                    "less than the Mach angle with the plane normal to the stream); the steepest is "
+                    "panel {} of component '{}' at ({:.4g}, {:.4g}, {:.4g}), n_x = {:.4f}; the linear "
+                    "model admits this geometry only below M = {:.4f}",
+                    bad, stats_.active_panels, mach, worst, p.component_names[p.component[worst]],
+                    c.x(), c.y(), c.z(), p.normal[0][worst], admissible),
+        admissible);
+  }
+
+  InfluenceMatrices m = AssembleSteadyInfluence(p, active_, mach, options.boundary_condition, options.dod);
+  stats_.nonzeros = m.normalwash.Nonzeros();
+  stats_.evaluations = m.evaluations;
+  BlockTriangularSolver solver;
+  solver.Factor(m.normalwash);
+  stats_.blocks = solver.statistics();
+
+  // Tangency w·(∇φ + a) = -n_x for a = V_inf/U - x̂: four basis right-hand sides (thickness,
+  // then unit a along x, y, z).
+  const auto N = static_cast<Eigen::Index>(n);
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(N, 4);
+  std::vector<Eigen::Vector3d> w(n, Eigen::Vector3d::Zero());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!active_[i]) continue;
+    const auto r = static_cast<Eigen::Index>(i);
+    w[i] = TangencyVector(options.boundary_condition, p.Normal(i), mach);
+    rhs(r, 0) = -p.normal[0][i];
+    rhs(r, 1) = -w[i].x();
+    rhs(r, 2) = -w[i].y();
+    rhs(r, 3) = -w[i].z();
+  }
+  const Eigen::MatrixXd sigma = solver.Solve(rhs);
+
+  // Velocity at the control points: tangential components from the influence sums, the
+  // w component from the boundary condition; solve [w; t1; t2] ∇φ = [...].
+  for (int k = 0; k < 4; ++k) {
+    sigma_[k] = sigma.col(k);
+    velocity_[k].assign(n, Eigen::Vector3d::Zero());
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!active_[i]) continue;
+    Eigen::Matrix3d a;
+    a.row(0) = w[i].transpose();
+    a.row(1) << p.tangent1[0][i], p.tangent1[1][i], p.tangent1[2][i];
+    a.row(2) << p.tangent2[0][i], p.tangent2[1][i], p.tangent2[2][i];
+    const Eigen::Matrix3d inv = a.inverse();
+    const auto cols = m.normalwash.ColsOf(i);
+    const std::size_t base = m.normalwash.offsets[i];
+    for (int k = 0; k < 4; ++k) {
+      double s1 = 0, s2 = 0;
+      for (std::size_t e = 0; e < cols.size(); ++e) {
+        const double sj = sigma(cols[e], k);
+        s1 += m.tangent1[base + e] * sj;
+        s2 += m.tangent2[base + e] * sj;
+      }
+      velocity_[k][i] = inv * Eigen::Vector3d(rhs(static_cast<Eigen::Index>(i), k), s1, s2);
+    }
+  }
+}
+
+SteadySurfaceFlow SteadyLinearModel::Solve(double alpha, double beta) const {
+  const Panels& p = *panels_;
+  if (!std::isfinite(alpha) || !std::isfinite(beta)) throw InputError("alpha", "flow angles must be finite");
+  if (p.mirror_y && beta != 0)
+    throw InputError("beta", "a half body (mirrored across y = 0) needs a symmetric flow: beta = 0");
+  const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta), sb = std::sin(beta);
+  // a = V_inf/U - x̂ and its derivatives.
+  const Eigen::Vector3d a{ca * cb - 1, -sb, sa * cb};
+  const Eigen::Vector3d a_alpha{-sa * cb, 0, ca * cb};
+  const Eigen::Vector3d a_beta{-ca * sb, -cb, -sa * sb};
+
+  SteadySurfaceFlow f;
+  f.alpha = alpha;
+  f.beta = beta;
+  const std::size_t n = p.count;
+  f.cp.assign(n, 0.0);
+  f.cp_alpha.assign(n, 0.0);
+  f.cp_beta.assign(n, 0.0);
+  f.perturbation.assign(n, Eigen::Vector3d::Zero());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!active_[i]) continue;
+    const Eigen::Vector3d v = velocity_[0][i] + a.x() * velocity_[1][i] + a.y() * velocity_[2][i] +
+                              a.z() * velocity_[3][i] + a;
+    auto rate = [&](const Eigen::Vector3d& da) {
+      return Eigen::Vector3d(da.x() * velocity_[1][i] + da.y() * velocity_[2][i] + da.z() * velocity_[3][i] + da);
+    };
+    const kernels::PressureGradient g =
+        kernels::PressureCoefficientGradient(options_.pressure, v.x(), v.y(), v.z(), mach_, options_.gamma);
+    const Eigen::Vector3d dcp{g.d_u, g.d_v, g.d_w};
+    f.cp[i] = g.value.cp;
+    f.cp_alpha[i] = dcp.dot(rate(a_alpha));
+    f.cp_beta[i] = dcp.dot(rate(a_beta));
+    f.perturbation[i] = v;
+    f.vacuum_panels += g.value.vacuum_limited;
+  }
+  return f;
+}
+
+}  // namespace hypan::engine
