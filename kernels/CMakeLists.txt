@@ -2,7 +2,12 @@
 add_library(hypan_kernels STATIC
   src/cubic_interpolation.cpp
   src/supersonic_influence.cpp
+  src/supersonic_influence_batch.cpp
 )
+# libmvec vector atan2/log1p for the batched kernel (design/toolchain.md §6): no errno, no traps,
+# IEEE otherwise (no -ffast-math).
+set_source_files_properties(src/supersonic_influence_batch.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fopenmp-simd")
 add_library(hypan::kernels ALIAS hypan_kernels)
 target_include_directories(hypan_kernels PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hypan_kernels PRIVATE hypan::options)

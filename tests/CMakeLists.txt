@@ -18,7 +18,8 @@ hypan_add_gtest(kernels_unit_tests unit
   unit/roots_test.cpp
   unit/cubic_interpolation_test.cpp
   unit/pressure_rules_test.cpp
-  unit/supersonic_influence_test.cpp)
+  unit/supersonic_influence_test.cpp
+  unit/supersonic_influence_batch_test.cpp)
 hypan_add_gtest(engine_unit_tests unit
   unit/perfect_gas_test.cpp
   unit/cone_loads_test.cpp

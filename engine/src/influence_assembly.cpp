@@ -8,6 +8,7 @@
 
 #include "hypan/engine/errors.h"
 #include "hypan/kernels/supersonic_influence.h"
+#include "hypan/kernels/supersonic_influence_batch.h"
 
 namespace hypan::engine {
 namespace {
@@ -116,32 +117,63 @@ InfluenceMatrices AssembleSteadyInfluence(const Panels& p, std::span<const char>
   out.tangent1.assign(A.cols.size(), 0.0);
   out.tangent2.assign(A.cols.size(), 0.0);
 
+  // Panels in SoA form for the vectorised kernel (passive ones get a default frame, never used).
+  kernels::SourcePanelSet set(std::sqrt(mach * mach - 1));
+  for (std::size_t j = 0; j < n; ++j) set.Add(g.frames[j], g.vertices[j][0], g.vertices[j][1], g.vertices[j][2]);
+
   std::size_t evaluations = 0;
-#pragma omp parallel for schedule(dynamic, 16) reduction(+ : evaluations)
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t begin = A.offsets[i], end = A.offsets[i + 1];
-    if (!active[i]) {
-      A.values[begin] = 1.0;  // passive row: sigma_i = 0
-      continue;
-    }
-    const Point3 x = At(p.centroid, i);
-    const auto in_cone = direct.Of(i);
-    const auto in_mirror = p.mirror_y ? mirrored.Of(i) : std::span<const int>{};
-    const auto& r = g.receivers[i];
-    for (std::size_t k = begin; k < end; ++k) {
-      const int j = A.cols[k];
-      Eigen::Vector3d u = Eigen::Vector3d::Zero();
-      if (j == static_cast<int>(i) || std::binary_search(in_cone.begin(), in_cone.end(), j)) {
-        u += Velocity(g, j, x, j == static_cast<int>(i));
+#pragma omp parallel reduction(+ : evaluations)
+  {
+    kernels::SourceBatchScratch scratch;
+    std::vector<int> list;
+    std::vector<std::size_t> slot;
+    std::vector<double> grad, u;
+#pragma omp for schedule(dynamic, 16)
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::size_t begin = A.offsets[i];
+      if (!active[i]) {
+        A.values[begin] = 1.0;  // passive row: sigma_i = 0
+        continue;
+      }
+      const auto cols = A.ColsOf(i);
+      u.assign(3 * cols.size(), 0.0);
+      const Point3 x = At(p.centroid, i);
+      // Adds the velocities of the active panels of `cone` (ascending) at `at` to their slots.
+      auto add = [&](std::span<const int> cone, const Point3& at, bool mirror) {
+        list.clear();
+        slot.clear();
+        std::size_t k = 0;
+        for (int j : cone) {
+          if (!active[j] || (!mirror && j == static_cast<int>(i))) continue;
+          while (cols[k] != j) ++k;  // cols is a superset of cone ∩ active, both ascending
+          list.push_back(j);
+          slot.push_back(k);
+        }
+        grad.resize(3 * list.size());
+        kernels::SourceGradientBatch(set, list, at, grad, scratch);
+        const double ys = mirror ? -1.0 : 1.0;  // the image's velocity is reflected back
+        for (std::size_t e = 0; e < list.size(); ++e) {
+          u[3 * slot[e]] -= kInv2Pi * grad[3 * e];
+          u[3 * slot[e] + 1] -= ys * kInv2Pi * grad[3 * e + 1];
+          u[3 * slot[e] + 2] -= kInv2Pi * grad[3 * e + 2];
+        }
+        evaluations += list.size();
+      };
+      add(direct.Of(i), x, false);
+      if (p.mirror_y) add(mirrored.Of(i), Mirror(x), true);
+      {  // the panel's own term: its outer-side limit
+        const std::size_t k = static_cast<std::size_t>(std::lower_bound(cols.begin(), cols.end(), static_cast<int>(i)) - cols.begin());
+        const Eigen::Vector3d v = Velocity(g, i, x, true);
+        for (int c = 0; c < 3; ++c) u[3 * k + c] += v[c];
         ++evaluations;
       }
-      if (std::binary_search(in_mirror.begin(), in_mirror.end(), j)) {
-        u += MirrorVelocity(g, j, x);
-        ++evaluations;
+      const auto& r = g.receivers[i];
+      for (std::size_t k = 0; k < cols.size(); ++k) {
+        const Eigen::Vector3d v{u[3 * k], u[3 * k + 1], u[3 * k + 2]};
+        A.values[begin + k] = r[0].dot(v);
+        out.tangent1[begin + k] = r[1].dot(v);
+        out.tangent2[begin + k] = r[2].dot(v);
       }
-      A.values[k] = r[0].dot(u);
-      out.tangent1[k] = r[1].dot(u);
-      out.tangent2[k] = r[2].dot(u);
     }
   }
   out.evaluations = evaluations;

@@ -1,0 +1,59 @@
+#pragma once
+// Batched, vectorised evaluation of the source-velocity influence ∇_P H1 (supersonic_influence.h)
+// of many panels on one point — the inner loop of the steady assembly.
+//
+// A pair whose three vertices lie strictly inside P's upstream Mach cone (then the whole
+// triangle does: the cone is convex) needs no clipping, and its edge integrals reduce to
+// closed forms without case analysis: that path runs over SIMD lanes (one atan2 and one log1p
+// per edge for F1, one atan2 per edge for hH3, selected by the edge type). Every other pair —
+// clipped by the cone, vertices on a Mach line, degenerate local edges — falls back to the scalar
+// SourceGradient. The two agree to ~1e-14 relative (tests/unit/supersonic_influence_batch_test.cpp).
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "hypan/kernels/supersonic_influence.h"
+
+namespace hypan::kernels {
+
+// Panels in structure-of-arrays form with their supersonic frames, for gathers by index.
+class SourcePanelSet {
+ public:
+  explicit SourcePanelSet(double B) : B_(B) {}
+  // Appends a panel; its index is the number of panels added before. Only subinclined frames
+  // may be evaluated.
+  void Add(const SupersonicPanelFrame& frame, const Point3& a, const Point3& b, const Point3& c);
+  std::size_t size() const { return frames_.size(); }
+  double B() const { return B_; }
+
+ private:
+  friend std::size_t SourceGradientBatch(const SourcePanelSet&, std::span<const int>, const Point3&,
+                                         std::span<double>, struct SourceBatchScratch&);
+  friend void SourceGradientBatchScalar(const SourcePanelSet&, std::span<const int>, const Point3&,
+                                        std::span<double>);
+  double B_;
+  std::vector<SupersonicPanelFrame> frames_;
+  std::vector<Point3> a_, b_, c_;
+  // SoA copies: vertices, G e1, G e2, n, J, B/sqrt(q).
+  std::vector<double> ax_, ay_, az_, bx_, by_, bz_, cx_, cy_, cz_;
+  std::vector<double> g1x_, g1y_, g1z_, g2x_, g2y_, g2z_, nx_, ny_, nz_, J_, hs_;
+};
+
+// Reusable work arrays (one per thread).
+struct SourceBatchScratch {
+  std::vector<double> buf;
+  std::vector<int> fallback;
+};
+
+// ∇_P H1 of panels idx[k] at p into grad[3k .. 3k+2] (x, y, z). P must not lie on any of the
+// panels (the assembly evaluates a panel's own control point with the scalar one-sided limit).
+// Returns the number of pairs that took the scalar path.
+std::size_t SourceGradientBatch(const SourcePanelSet& set, std::span<const int> idx, const Point3& p,
+                                std::span<double> grad, SourceBatchScratch& scratch);
+
+// The same with the scalar SourceGradient for every pair: the reference, and the benchmark's
+// baseline.
+void SourceGradientBatchScalar(const SourcePanelSet& set, std::span<const int> idx, const Point3& p,
+                               std::span<double> grad);
+
+}  // namespace hypan::kernels

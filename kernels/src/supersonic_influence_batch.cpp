@@ -1,0 +1,157 @@
+// Compiled with -fno-math-errno -fno-trapping-math -fopenmp-simd (kernels/CMakeLists.txt) so that
+// GCC calls libmvec's vector atan2 and log1p (design/toolchain.md §6); IEEE semantics otherwise.
+#include <math.h>
+
+extern "C" {
+__attribute__((simd("notinbranch"), const)) double atan2(double, double) noexcept;
+__attribute__((simd("notinbranch"), const)) double log1p(double) noexcept;
+}
+
+#include <algorithm>
+#include <cmath>
+
+#include "hypan/kernels/supersonic_influence_batch.h"
+
+namespace hypan::kernels {
+
+void SourcePanelSet::Add(const SupersonicPanelFrame& f, const Point3& a, const Point3& b, const Point3& c) {
+  frames_.push_back(f);
+  a_.push_back(a);
+  b_.push_back(b);
+  c_.push_back(c);
+  const double B2 = B_ * B_;
+  ax_.push_back(a.x), ay_.push_back(a.y), az_.push_back(a.z);
+  bx_.push_back(b.x), by_.push_back(b.y), bz_.push_back(b.z);
+  cx_.push_back(c.x), cy_.push_back(c.y), cz_.push_back(c.z);
+  g1x_.push_back(f.e1.x), g1y_.push_back(-B2 * f.e1.y), g1z_.push_back(-B2 * f.e1.z);
+  g2x_.push_back(f.e2.x), g2y_.push_back(-B2 * f.e2.y), g2z_.push_back(-B2 * f.e2.z);
+  nx_.push_back(f.n.x), ny_.push_back(f.n.y), nz_.push_back(f.n.z);
+  J_.push_back(f.J);
+  hs_.push_back(f.status == PanelInclination::kSubinclined ? B_ / std::sqrt(f.q) : 0.0);
+}
+
+namespace {
+
+constexpr std::size_t kChunk = 128;
+
+// One edge (x1, y1) -> (x2, y2) of a triangle with orientation s (+1 counter-clockwise), both
+// ends strictly inside the cone (R1, R2 > 0): adds ν F1 to (ax, ay) and the edge's hH3 angle
+// term; flags `bad` where the closed forms do not apply. Branch-free: every function is called
+// on every lane and the result selected (a call under an `if` is never vectorised).
+// The formulas are those of supersonic_influence.cpp (EdgeF1, EdgeAngle), with the traversal
+// direction folded into s.
+inline __attribute__((always_inline)) void Edge(double x1, double y1, double R1, double x2, double y2, double R2,
+                                                double h, double s, double& ax, double& ay, double& angle,
+                                                int& bad) {
+  const double dx = x2 - x1, dy = y2 - y1;
+  const double L = std::sqrt(dx * dx + dy * dy);
+  const double inv = 1.0 / (L > 0 ? L : 1.0);
+  const double tx = dx * inv, ty = dy * inv;
+  const double nx = s * ty, ny = -s * tx;  // outward unit normal
+  const double a = nx * x1 + ny * y1;
+  const double b = nx * nx - ny * ny;
+  const double l1 = ny * x1 + nx * y1, l2 = ny * x2 + nx * y2;
+  const double N0 = l2 * R1 - l1 * R2;
+  const double N = s * N0;
+  const double D = b * R1 * R2 + l1 * l2;
+  const double Dsafe = D != 0 ? D : 1.0;
+  const double T = N / Dsafe, z = b * T * T;
+  const double series = T * (1 + z * (-1.0 / 3 + z * (1.0 / 5 + z * (-1.0 / 7 + z * (1.0 / 9 - z / 11)))));
+  const double sb = std::sqrt(std::abs(b));
+  const double sbsafe = sb > 0 ? sb : 1.0;
+  const double at = atan2(sb * N, D) / sbsafe;  // b > 0
+  const bool use_atanh = D > 0 && z > -0.25;
+  const double xa = sb * T;
+  const double num = std::abs(l2) + sb * R2, den = std::abs(l1) + sb * R1;
+  const double den_safe = den > 0 ? den : 1.0;
+  double arg = use_atanh ? 2 * xa / (1 - xa) : (num - den) / den_safe;
+  arg = b < 0 ? arg : 0.0;
+  const double lg = log1p(arg);
+  const double sign_l = (l1 + l2) < 0 ? -1.0 : 1.0;
+  const double lval = use_atanh ? 0.5 * lg / sbsafe : -s * sign_l * lg / sbsafe;
+  const bool use_series = D > 0 && std::abs(z) < 1e-3;
+  const double F1 = use_series ? series : (b > 0 ? at : lval);
+  const bool invalid = !(L > 0) || (b == 0 && !(D > 0)) || (b < 0 && !use_atanh && !(num > 0 && den > 0)) ||
+                       !(std::abs(F1) < 1e300);
+  bad |= invalid ? 1 : 0;
+  ax += nx * F1;
+  ay += ny * F1;
+  const double th = atan2(h * a * N0, a * a * R1 * R2 + h * h * l1 * l2);
+  angle += (h != 0 && a != 0) ? s * th : 0.0;
+}
+
+}  // namespace
+
+std::size_t SourceGradientBatch(const SourcePanelSet& set, std::span<const int> idx, const Point3& p,
+                                std::span<double> grad, SourceBatchScratch& scratch) {
+  const SourcePanelSet& S = set;
+  const double* ax = S.ax_.data(), *ay = S.ay_.data(), *az = S.az_.data();
+  const double* bx = S.bx_.data(), *by = S.by_.data(), *bz = S.bz_.data();
+  const double* cx = S.cx_.data(), *cy = S.cy_.data(), *cz = S.cz_.data();
+  const double* g1x = S.g1x_.data(), *g1y = S.g1y_.data(), *g1z = S.g1z_.data();
+  const double* g2x = S.g2x_.data(), *g2y = S.g2y_.data(), *g2z = S.g2z_.data();
+  const double* nx = S.nx_.data(), *ny = S.ny_.data(), *nz = S.nz_.data();
+  const double* Jv = S.J_.data(), *hsv = S.hs_.data();
+  const double px = p.x, py = p.y, pz = p.z;
+  const int* id = idx.data();
+  double* out = grad.data();
+  scratch.fallback.assign(kChunk, 0);
+  int* bad = scratch.fallback.data();
+  std::size_t scalar = 0;
+  for (std::size_t start = 0; start < idx.size(); start += kChunk) {
+    const std::size_t m = std::min(kChunk, idx.size() - start);
+#pragma omp simd
+    for (std::size_t k = 0; k < m; ++k) {
+      const int j = id[start + k];
+      // Local coordinates of the vertices relative to P: ξ = Ge1·(Q - P), η = -Ge2·(Q - P).
+      const double dax = ax[j] - px, day = ay[j] - py, daz = az[j] - pz;
+      const double dbx = bx[j] - px, dby = by[j] - py, dbz = bz[j] - pz;
+      const double dcx = cx[j] - px, dcy = cy[j] - py, dcz = cz[j] - pz;
+      const double x0 = g1x[j] * dax + g1y[j] * day + g1z[j] * daz, y0 = -(g2x[j] * dax + g2y[j] * day + g2z[j] * daz);
+      const double x1 = g1x[j] * dbx + g1y[j] * dby + g1z[j] * dbz, y1 = -(g2x[j] * dbx + g2y[j] * dby + g2z[j] * dbz);
+      const double x2 = g1x[j] * dcx + g1y[j] * dcy + g1z[j] * dcz, y2 = -(g2x[j] * dcx + g2y[j] * dcy + g2z[j] * dcz);
+      const double h = -hsv[j] * (nx[j] * dax + ny[j] * day + nz[j] * daz);
+      const double r0 = x0 * x0 - y0 * y0 - h * h, r1 = x1 * x1 - y1 * y1 - h * h, r2 = x2 * x2 - y2 * y2 - h * h;
+      // Strictly inside the upstream cone, with a margin: no clipping anywhere on the triangle.
+      const bool inside = x0 < 0 && x1 < 0 && x2 < 0 && r0 > 1e-10 * x0 * x0 && r1 > 1e-10 * x1 * x1 &&
+                          r2 > 1e-10 * x2 * x2;
+      const double R0 = std::sqrt(inside ? r0 : 1.0), R1 = std::sqrt(inside ? r1 : 1.0), R2 = std::sqrt(inside ? r2 : 1.0);
+      const double area2 = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0);
+      const double s = area2 < 0 ? -1.0 : 1.0;
+      int flag = inside && area2 != 0 ? 0 : 1;
+      double Ax = 0, Ay = 0, angle = 0;
+      Edge(x0, y0, R0, x1, y1, R1, h, s, Ax, Ay, angle, flag);
+      Edge(x1, y1, R1, x2, y2, R2, h, s, Ax, Ay, angle, flag);
+      Edge(x2, y2, R2, x0, y0, R0, h, s, Ax, Ay, angle, flag);
+      const double hH3 = -angle, J = Jv[j], hn = hH3 * hsv[j];
+      out[3 * (start + k)] = J * (-Ax * g1x[j] + Ay * g2x[j] + hn * nx[j]);
+      out[3 * (start + k) + 1] = J * (-Ax * g1y[j] + Ay * g2y[j] + hn * ny[j]);
+      out[3 * (start + k) + 2] = J * (-Ax * g1z[j] + Ay * g2z[j] + hn * nz[j]);
+      bad[k] = flag;
+    }
+    for (std::size_t k = 0; k < m; ++k) {
+      if (!bad[k]) continue;
+      const int j = id[start + k];
+      const SupersonicSourceGradient g = SourceGradient(S.frames_[j], S.a_[j], S.b_[j], S.c_[j], p);
+      out[3 * (start + k)] = g.grad.x;
+      out[3 * (start + k) + 1] = g.grad.y;
+      out[3 * (start + k) + 2] = g.grad.z;
+      ++scalar;
+    }
+  }
+  return scalar;
+}
+
+void SourceGradientBatchScalar(const SourcePanelSet& set, std::span<const int> idx, const Point3& p,
+                               std::span<double> grad) {
+  const SourcePanelSet& S = set;
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    const int j = idx[k];
+    const SupersonicSourceGradient g = SourceGradient(S.frames_[j], S.a_[j], S.b_[j], S.c_[j], p);
+    grad[3 * k] = g.grad.x;
+    grad[3 * k + 1] = g.grad.y;
+    grad[3 * k + 2] = g.grad.z;
+  }
+}
+
+}  // namespace hypan::kernels

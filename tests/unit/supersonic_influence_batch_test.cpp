@@ -1,0 +1,89 @@
+// The vectorised source-gradient batch equals the scalar kernel (itself checked against the
+// quadrature-verified H1) pair by pair, on fully-inside, clipped, outside and near-sonic pairs:
+// to 1e-12 relative to the size of the terms that ∇H1 sums (where they cancel, both carry the
+// same absolute round-off).
+#include "hypan/kernels/supersonic_influence_batch.h"
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace hypan::kernels {
+namespace {
+
+struct Case {
+  SourcePanelSet set;
+  std::vector<int> idx;
+  std::vector<double> term_scale;  // size of the terms summed into ∇H1: round-off is relative to it
+};
+
+// J (Σ|F1_i| (|Ge1| + |Ge2|) + |hH3| B/√q): the terms of ∇H1 before they cancel.
+double TermScale(const SupersonicPanelFrame& f, const Point3& a, const Point3& b, const Point3& c, const Point3& p) {
+  const LocalPosition loc = ToLocal(f, a, b, c, p);
+  const LocalTriangleIntegrals li = IntegrateLocalTriangle(loc.v, loc.h);
+  const double B2 = f.B * f.B;
+  const double g1 = std::hypot(f.e1.x, B2 * f.e1.y, B2 * f.e1.z), g2 = std::hypot(f.e2.x, B2 * f.e2.y, B2 * f.e2.z);
+  double s = std::abs(li.hH3) * f.B / std::sqrt(f.q);
+  for (double F : li.F1) s += std::abs(F) * (g1 + g2);
+  return f.J * s;
+}
+
+// Random subinclined triangles upstream of P = (0, 0, 0) at distances that put some fully in
+// its cone, some across its Mach cone and some outside.
+Case RandomCase(double M, unsigned seed, int n, bool near_sonic_edges) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-1, 1);
+  const double B = std::sqrt(M * M - 1);
+  Case c{SourcePanelSet(B), {}};
+  while (static_cast<int>(c.set.size()) < n) {
+    const Point3 o{-3 - 2 * U(rng), 1.2 * U(rng) / B * 3, 1.2 * U(rng) / B * 3};
+    Point3 a{o.x + 0.3 * U(rng), o.y + 0.3 * U(rng), o.z + 0.3 * U(rng)};
+    Point3 b{o.x + 0.3 * U(rng), o.y + 0.3 * U(rng), o.z + 0.3 * U(rng)};
+    Point3 d{o.x + 0.3 * U(rng), o.y + 0.3 * U(rng), o.z + 0.3 * U(rng)};
+    if (near_sonic_edges) {  // edge a-b along a Mach line of the panel plane, nearly
+      b = {a.x + 0.3 * B, a.y + 0.3 * (1 + 1e-9 * U(rng)), a.z};
+    }
+    const SupersonicPanelFrame f = MakeSupersonicPanelFrame(a, b, d, B);
+    if (f.status != PanelInclination::kSubinclined) continue;
+    c.idx.push_back(static_cast<int>(c.set.size()));
+    c.set.Add(f, a, b, d);
+    c.term_scale.push_back(TermScale(f, a, b, d, {0, 0, 0}));
+  }
+  return c;
+}
+
+TEST(SourceGradientBatch, EqualsTheScalarKernelPairByPair) {
+  std::size_t vector_pairs = 0, total = 0;
+  double worst = 0;
+  for (double M : {1.2, 2.0, 6.0, 20.0})
+    for (bool near_sonic : {false, true}) {
+      Case c = RandomCase(M, 7 + static_cast<unsigned>(M), 700, near_sonic);
+      std::vector<double> simd(3 * c.idx.size()), ref(3 * c.idx.size());
+      SourceBatchScratch scratch;
+      const Point3 p{0, 0, 0};
+      const std::size_t scalar = SourceGradientBatch(c.set, c.idx, p, simd, scratch);
+      SourceGradientBatchScalar(c.set, c.idx, p, ref);
+      for (std::size_t k = 0; k < c.idx.size(); ++k) {
+        const double norm = c.term_scale[k];
+        for (int e = 0; e < 3; ++e) {
+          const double d = std::abs(simd[3 * k + e] - ref[3 * k + e]);
+          worst = std::max(worst, norm > 0 ? d / norm : d);
+          ASSERT_LE(d, 1e-12 * norm) << "M " << M << " pair " << k << " component " << e << ": " << simd[3 * k + e]
+                                     << " vs " << ref[3 * k + e];
+        }
+      }
+      vector_pairs += c.idx.size() - scalar;
+      total += c.idx.size();
+    }
+  RecordProperty("worst_relative_difference", std::to_string(worst));
+  std::printf("worst relative difference %.3g\n", worst);
+  // Both paths are exercised.
+  EXPECT_GT(vector_pairs, total / 5);
+  EXPECT_LT(vector_pairs, total);
+}
+
+}  // namespace
+}  // namespace hypan::kernels
