@@ -256,9 +256,13 @@ DodResult DomainOfDependence::Query(std::span<const Eigen::Vector3d> points) con
   }
   DodResult r;
   r.offsets.reserve(points.size() + 1);
-  for (const auto& v : per_point) {
+  std::size_t total = 0;
+  for (const auto& v : per_point) total += v.size();
+  r.panels.reserve(total);
+  for (auto& v : per_point) {
     r.panels.insert(r.panels.end(), v.begin(), v.end());
     r.offsets.push_back(r.panels.size());
+    std::vector<int>().swap(v);
   }
   return r;
 }

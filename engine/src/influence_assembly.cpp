@@ -98,18 +98,28 @@ InfluenceMatrices AssembleSteadyInfluence(const Panels& p, std::span<const char>
   InfluenceMatrices out;
   SparseRows& A = out.normalwash;
   A.n = n;
-  std::vector<int> row;
+  std::size_t total = direct.panels.size() + mirrored.panels.size() + n;
+  A.cols.reserve(total);
+  std::vector<int> row, merged;
   for (std::size_t i = 0; i < n; ++i) {
+    // Union of the ascending lists {i}, cone ∩ active and mirror cone ∩ active.
     row.assign(1, static_cast<int>(i));
     if (active[i]) {
-      for (int j : direct.Of(i))
-        if (active[j]) row.push_back(j);
-      if (p.mirror_y)
-        for (int j : mirrored.Of(i))
-          if (active[j]) row.push_back(j);
+      for (const DodResult* d : {static_cast<const DodResult*>(&direct), static_cast<const DodResult*>(&mirrored)}) {
+        if (d == &mirrored && !p.mirror_y) continue;
+        merged.clear();
+        const auto cone = d->Of(i);
+        std::size_t r = 0;
+        for (int j : cone) {
+          if (!active[j]) continue;
+          while (r < row.size() && row[r] < j) merged.push_back(row[r++]);
+          if (r < row.size() && row[r] == j) ++r;
+          merged.push_back(j);
+        }
+        merged.insert(merged.end(), row.begin() + static_cast<std::ptrdiff_t>(r), row.end());
+        row.swap(merged);
+      }
     }
-    std::sort(row.begin(), row.end());
-    row.erase(std::unique(row.begin(), row.end()), row.end());
     A.cols.insert(A.cols.end(), row.begin(), row.end());
     A.offsets.push_back(A.cols.size());
   }

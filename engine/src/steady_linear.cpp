@@ -1,6 +1,7 @@
 #include "hypan/engine/steady_linear.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -99,6 +100,11 @@ SteadyLinearModel::SteadyLinearModel(const Panels& panels, double mach, const St
     sigma_[k] = sigma.col(k);
     velocity_[k].assign(n, Eigen::Vector3d::Zero());
   }
+  // sigma by panel, the four basis values contiguous.
+  std::vector<std::array<double, 4>> sig(n);
+  for (std::size_t j = 0; j < n; ++j)
+    for (int k = 0; k < 4; ++k) sig[j][k] = sigma(static_cast<Eigen::Index>(j), k);
+#pragma omp parallel for schedule(dynamic, 64)
   for (std::size_t i = 0; i < n; ++i) {
     if (!active_[i]) continue;
     Eigen::Matrix3d a;
@@ -108,15 +114,17 @@ SteadyLinearModel::SteadyLinearModel(const Panels& panels, double mach, const St
     const Eigen::Matrix3d inv = a.inverse();
     const auto cols = m.normalwash.ColsOf(i);
     const std::size_t base = m.normalwash.offsets[i];
-    for (int k = 0; k < 4; ++k) {
-      double s1 = 0, s2 = 0;
-      for (std::size_t e = 0; e < cols.size(); ++e) {
-        const double sj = sigma(cols[e], k);
-        s1 += m.tangent1[base + e] * sj;
-        s2 += m.tangent2[base + e] * sj;
+    std::array<double, 4> s1{}, s2{};
+    for (std::size_t e = 0; e < cols.size(); ++e) {
+      const auto& sj = sig[static_cast<std::size_t>(cols[e])];
+      const double t1 = m.tangent1[base + e], t2 = m.tangent2[base + e];
+      for (int k = 0; k < 4; ++k) {
+        s1[k] += t1 * sj[k];
+        s2[k] += t2 * sj[k];
       }
-      velocity_[k][i] = inv * Eigen::Vector3d(rhs(static_cast<Eigen::Index>(i), k), s1, s2);
     }
+    for (int k = 0; k < 4; ++k)
+      velocity_[k][i] = inv * Eigen::Vector3d(rhs(static_cast<Eigen::Index>(i), k), s1[k], s2[k]);
   }
 }
 

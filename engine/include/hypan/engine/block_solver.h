@@ -14,6 +14,7 @@
 #include <Eigen/LU>
 
 #include "hypan/engine/domain_of_dependence.h"
+#include "hypan/engine/large_array.h"
 
 namespace hypan::engine {
 
@@ -22,8 +23,8 @@ namespace hypan::engine {
 struct SparseRows {
   std::size_t n = 0;
   std::vector<std::size_t> offsets{0};
-  std::vector<int> cols;
-  std::vector<double> values;
+  LargeVector<int> cols;
+  LargeVector<double> values;
 
   std::size_t Nonzeros() const { return cols.size(); }
   std::span<const int> ColsOf(std::size_t row) const {
@@ -97,7 +98,7 @@ class BlockTriangularSolver {
   bool factored_ = false;
   // Symbolic analysis.
   std::vector<std::size_t> pattern_offsets_;
-  std::vector<int> pattern_cols_;
+  LargeVector<int> pattern_cols_;
   std::vector<std::size_t> block_offsets_{0};
   std::vector<int> members_;   // unknowns, grouped by block, ascending within a block
   std::vector<int> block_of_;  // unknown -> block
@@ -106,9 +107,9 @@ class BlockTriangularSolver {
   // run k starts at column run_cols_[k] and holds coupling_values_[run_begin_[k] ..
   // run_begin_[k+1]); the row at members_[p] owns runs row_runs_[p] .. row_runs_[p+1].
   std::vector<std::size_t> row_runs_;
-  std::vector<int> run_cols_;
-  std::vector<std::size_t> run_begin_;
-  std::vector<double> coupling_values_;  // numeric
+  LargeVector<int> run_cols_;
+  LargeVector<std::size_t> run_begin_;
+  LargeVector<double> coupling_values_;  // numeric
   std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> lu_;  // per block; unused for singletons
   std::vector<double> pivot_;                              // singleton blocks: the diagonal entry
   std::vector<double> rcond_;

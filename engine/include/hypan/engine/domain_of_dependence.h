@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "hypan/engine/large_array.h"
 #include "hypan/engine/panels.h"
 
 namespace hypan::engine {
@@ -28,7 +29,7 @@ enum class DodMethod { kEmbreeBvh, kBruteForce };
 // Compressed rows: the panels of point i are panels[offsets[i] .. offsets[i+1]), ascending.
 struct DodResult {
   std::vector<std::size_t> offsets{0};
-  std::vector<int> panels;
+  LargeVector<int> panels;
   std::span<const int> Of(std::size_t point) const {
     return {panels.data() + offsets[point], offsets[point + 1] - offsets[point]};
   }

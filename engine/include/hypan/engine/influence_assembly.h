@@ -22,7 +22,7 @@ namespace hypan::engine {
 // mirror image to its column (same strength: a symmetric flow).
 struct InfluenceMatrices {
   SparseRows normalwash;                         // w_i · v_ij
-  std::vector<double> tangent1, tangent2;        // t1_i · v_ij, t2_i · v_ij in normalwash's pattern
+  LargeVector<double> tangent1, tangent2;        // t1_i · v_ij, t2_i · v_ij in normalwash's pattern
   std::size_t evaluations = 0;                   // kernel calls (panel, point) made
 };
 
