@@ -1,5 +1,5 @@
 // The steady linear panel method: one case end to end (panel, assemble, factor, solve, loads)
-// on a tangent-ogive-cylinder at M 3 for 1k-8k panels (for the N-scaling exponent), and the cost
+// on a tangent-ogive-cylinder at M 3 for 1k-16k panels (for the N-scaling exponent), and the cost
 // of one more alpha on an existing factorization.
 #include <benchmark/benchmark.h>
 
@@ -38,6 +38,7 @@ BENCHMARK(BM_SteadyCase)
     ->Args({44, 24})
     ->Args({63, 32})
     ->Args({90, 44})
+    ->Args({126, 64})  // 16k panels: about 3 GB
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();

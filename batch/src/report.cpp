@@ -98,6 +98,12 @@ nlohmann::json RunResultJson(const RunResult& r) {
                        {"CA", c.CA}, {"CY", c.CY}, {"CL", c.CL}, {"CD", c.CD}, {"Cm", c.Cm},
                        {"Cn", c.Cn}, {"Cl", c.Cl}, {"xcp", c.xcp}};
     if (c.Ch) row["Ch"] = *c.Ch;
+    if (!c.components.empty()) {
+      nlohmann::json comps = nlohmann::json::object();
+      for (const auto& k : c.components)
+        comps[k.name] = {{"CN", k.CN}, {"CA", k.CA}, {"CY", k.CY}, {"Cm", k.Cm}, {"Cn", k.Cn}, {"Cl", k.Cl}};
+      row["components"] = comps;
+    }
     cases.push_back(row);
   }
   for (const auto& d : r.derivatives)

@@ -166,6 +166,11 @@ class Cli(unittest.TestCase):
         self.assertEqual(p.returncode, 0, p.stderr)
         cases = json.loads(p.stdout)["cases"]
         self.assertTrue(all("Ch" in c for c in cases))
+        # The components' loads add up to the body's.
+        for c in cases:
+            self.assertEqual(sorted(c["components"]), ["afterbody", "nose"])
+            for key in ["CN", "CA", "Cm"]:
+                self.assertAlmostEqual(sum(v[key] for v in c["components"].values()), c[key], places=12)
         # At alpha = 0 the nose-up bend lifts the nose: a positive (nose-up) normal force on it.
         self.assertGreater(cases[1]["CN"], 0)
         self.assertNotEqual(cases[1]["Ch"], 0)

@@ -15,6 +15,13 @@ struct CaseResult {
   std::string message;
   double CN = 0, CA = 0, CY = 0, CL = 0, CD = 0, Cm = 0, Cn = 0, Cl = 0, xcp = 0;
   std::optional<double> Ch;  // hinge moment of the hinged component (bent nose), nose-up positive
+  // Panel models: the body-axis loads of each component (same reference and moment centre;
+  // the base only when base_pressure is set).
+  struct ComponentLoads {
+    std::string name;
+    double CN = 0, CA = 0, CY = 0, Cm = 0, Cn = 0, Cl = 0;
+  };
+  std::vector<ComponentLoads> components;
 };
 
 // Per-radian static derivatives about the moment centre; xcp from the apex over L_ref.
