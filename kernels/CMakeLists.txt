@@ -3,6 +3,7 @@ add_library(hypan_kernels STATIC
   src/cubic_interpolation.cpp
   src/supersonic_influence.cpp
   src/supersonic_influence_batch.cpp
+  src/superinclined_influence.cpp
 )
 # libmvec vector atan2/log1p for the batched kernel (design/toolchain.md §6): no errno, no traps,
 # IEEE otherwise (no -ffast-math).

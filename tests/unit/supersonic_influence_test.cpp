@@ -13,6 +13,7 @@
 // F1 oracle: Gauss-Legendre along the DoD part of each local edge, after s = r ± u^2 at a root r
 // of R^2, which removes the inverse-square-root end singularity exactly.
 #include "hypan/kernels/supersonic_influence.h"
+#include "hypan/kernels/superinclined_influence.h"
 
 #include <gtest/gtest.h>
 
@@ -698,6 +699,176 @@ TEST(SupersonicInfluence, ClassifiesInclinationAndFrame) {
   }
 }
 
+
+// ------------------------------------------------------------------ superinclined panels
+// Oracle for a superinclined (spacelike) plane: slices at constant v along the Euclidean in-plane
+// unit e_u. On a slice R^2 = qa u^2 + qb u + qc with qa < 0, positive between its roots r1 < r2,
+// and ∫ du / R = asin((2u - r1 - r2)/(r2 - r1)) / √-qa exactly (used in its atan2 form). The outer integral over v is
+// tanh-sinh between the vertices' v, the edges' cone crossings and the v-extremes of the cone's
+// elliptic section (where the slice discriminant, quadratic in v, vanishes).
+double OracleH1Superinclined(const Point3& a, const Point3& b, const Point3& c, const Point3& p, double B) {
+  const Point3 n = Unit(Cross(Sub(b, a), Sub(c, a)));
+  Point3 eu = Sub({1, 0, 0}, Mul(n.x, n));
+  eu = Dot(eu, eu) > 1e-20 ? Unit(eu) : Unit(Cross(n, {0, 0, 1}));
+  const Point3 ev = Cross(n, eu);
+  const double he = Dot(n, Sub(p, a));
+  const Point3 o = Sub(p, Mul(he, n));
+  const Point3 vs[3] = {a, b, c};
+  double u[3], v[3];
+  for (int i = 0; i < 3; ++i) {
+    u[i] = Dot(Sub(vs[i], o), eu);
+    v[i] = Dot(Sub(vs[i], o), ev);
+  }
+  const double qa = GDot(eu, eu, B);  // < 0
+  auto coeffs = [&](double vv, double& qb, double& qc) {
+    const Point3 w = Sub(Mul(vv, ev), Mul(he, n));  // Q - P = u e_u + w
+    qb = 2 * GDot(eu, w, B);
+    qc = GDot(w, w, B);
+  };
+  auto slice = [&](double vv) {
+    double ua = 1e300, ub = -1e300;
+    for (int i = 0; i < 3; ++i) {
+      const int j = (i + 1) % 3;
+      if ((v[i] - vv) * (v[j] - vv) > 0 || v[i] == v[j]) continue;
+      const double uu = u[i] + (vv - v[i]) * (u[j] - u[i]) / (v[j] - v[i]);
+      ua = std::min(ua, uu);
+      ub = std::max(ub, uu);
+    }
+    double qb, qc;
+    coeffs(vv, qb, qc);
+    const double disc = qb * qb - 4 * qa * qc;
+    if (!(ub > ua) || !(disc > 0)) return 0.0;
+    const double sq = std::sqrt(disc);
+    const double r1 = (-qb + sq) / (2 * qa), r2 = (-qb - sq) / (2 * qa);  // qa < 0: r1 < r2
+    const double lo = std::max(ua, r1), hi = std::min(ub, r2);
+    if (!(hi > lo)) return 0.0;
+    const Point3 mid = Add(Mul(0.5 * (lo + hi), eu), Mul(vv, ev));  // Q - o
+    if (!(p.x - (o.x + mid.x) > 0)) return 0.0;  // downstream nappe
+    // asin((2u - r1 - r2)/(r2 - r1)) in the atan2 form, which keeps its digits near ±1.
+    auto F = [&](double uu) {
+      return std::atan2(2 * uu - r1 - r2, 2 * std::sqrt(std::max((uu - r1) * (r2 - uu), 0.0)));
+    };
+    return (F(hi) - F(lo)) / std::sqrt(-qa);
+  };
+  std::vector<double> br = {v[0], v[1], v[2]};
+  {  // v-extremes of the ellipse: disc(v) = k2 v^2 + k1 v + k0
+    double qb, qc, d[3];
+    for (int k = 0; k < 3; ++k) {
+      coeffs(k - 1.0, qb, qc);
+      d[k] = qb * qb - 4 * qa * qc;
+    }
+    const double k2 = 0.5 * (d[2] + d[0]) - d[1], k1 = 0.5 * (d[2] - d[0]), k0 = d[1];
+    const double dd = k1 * k1 - 4 * k2 * k0;
+    if (k2 != 0 && dd >= 0) {
+      br.push_back((-k1 - std::sqrt(dd)) / (2 * k2));
+      br.push_back((-k1 + std::sqrt(dd)) / (2 * k2));
+    }
+  }
+  for (int i = 0; i < 3; ++i) {  // edge points on the cone surface
+    const Point3 d0 = Sub(vs[i], p), e = Sub(vs[(i + 1) % 3], vs[i]);
+    const double A = GDot(e, e, B), Bq = 2 * GDot(d0, e, B), C = GDot(d0, d0, B);
+    const double disc = Bq * Bq - 4 * A * C;
+    if (A == 0 || disc < 0) continue;
+    for (double sgn : {-1.0, 1.0}) {
+      const double t = (-Bq + sgn * std::sqrt(disc)) / (2 * A);
+      if (t > 0 && t < 1) br.push_back(Dot(Sub(Add(vs[i], Mul(t, e)), o), ev));
+    }
+  }
+  const double vmin = std::min({v[0], v[1], v[2]}), vmax = std::max({v[0], v[1], v[2]});
+  std::sort(br.begin(), br.end());
+  double total = 0;
+  for (size_t k = 0; k + 1 < br.size(); ++k) {
+    const double lo = std::max(br[k], vmin), hi = std::min(br[k + 1], vmax);
+    if (hi > lo) total += TanhSinh(slice, lo, hi, 1e-14, 1e-16 * (vmax - vmin) / std::sqrt(-qa));
+  }
+  return total;
+}
+
+// Random superinclined triangles (normals within ~25° of the stream) upstream of P, from fully
+// covering the cone's section to straddling it and missing it.
+struct SuperCase {
+  Point3 a, b, c, p;
+  double B;
+};
+std::vector<SuperCase> SuperinclinedCases(int count) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> U(-1, 1);
+  std::vector<SuperCase> cases;
+  while (static_cast<int>(cases.size()) < count) {
+    const double M = 1.5 + 8 * std::abs(U(rng)), B = std::sqrt(M * M - 1);
+    const double size = 0.2 + 2 * std::abs(U(rng));
+    // A plane x = x0 + sy y + sz z with small slopes (normal near the stream).
+    const double sy = 0.3 * U(rng), sz = 0.3 * U(rng), x0 = -1 - std::abs(U(rng));
+    auto on = [&](double y, double z) { return Point3{x0 + sy * y + sz * z, y, z}; };
+    SuperCase k{on(size * U(rng), size * U(rng)), on(size * U(rng), size * U(rng)), on(size * U(rng), size * U(rng)),
+                {0.3 * U(rng), 0.3 * U(rng), 0.3 * U(rng)}, B};
+    const Point3 cr = Cross(Sub(k.b, k.a), Sub(k.c, k.a));
+    const Point3 n = Unit(cr);
+    if (std::sqrt(Dot(cr, cr)) < 0.05 * size * size) continue;   // not too thin
+    if (1 - M * M * n.x * n.x > -0.05) continue;                  // clearly superinclined
+    cases.push_back(k);
+  }
+  return cases;
+}
+
+TEST(SuperinclinedInfluence, H1MatchesTheSliceOracle) {
+  const OracleConverged converged;
+  double worst = 0;
+  int nonzero = 0;
+  for (const auto& k : SuperinclinedCases(400)) {
+    const SuperinclinedInfluence s = SuperinclinedTriangleInfluence(k.a, k.b, k.c, k.p, k.B);
+    ASSERT_TRUE(s.valid);
+    const double ref = OracleH1Superinclined(k.a, k.b, k.c, k.p, k.B);
+    const double scale = 1.0 / k.B;  // H1 ~ (area / B) / distance
+    worst = std::max(worst, std::abs(s.H1 - ref) / scale);
+    nonzero += ref != 0;
+    ASSERT_NEAR(s.H1, ref, 1e-13 * scale) << k.a.x << " " << k.B;  // measured 4.4e-15
+  }
+  std::printf("  superinclined H1 vs oracle: worst %.2e (relative to 1/B), %d of 400 nonzero\n", worst, nonzero);
+  EXPECT_GT(nonzero, 200);
+}
+
+TEST(SuperinclinedInfluence, FullSectionGivesTheClosedForm) {
+  // A triangle that contains the whole section of the cone by the plane x = x0 (a disk of radius
+  // (xP - x0)/B around P's foot).
+  const double B = 2.0, x0 = -1.0;
+  const Point3 a{x0, -10, -10}, b{x0, 10, -10}, c{x0, 0, 20}, p{0, 0, 0};
+  const SuperinclinedInfluence s = SuperinclinedTriangleInfluence(a, b, c, p, B);
+  ASSERT_TRUE(s.valid);
+  // Direct: ∫∫_{disk r <= (xP - x0)/B} dy dz / sqrt((xP-x0)^2 - B^2 r^2) = 2π (xP - x0) / B^2.
+  EXPECT_NEAR(s.H1, 2 * kPi * (p.x - x0) / (B * B), 1e-13);
+  // Moving P downstream by d grows the section: dH1/dx = 2π / B^2; sideways it is flat.
+  EXPECT_NEAR(s.grad.x, 2 * kPi / (B * B), 1e-12);
+  EXPECT_NEAR(s.grad.y, 0.0, 1e-12);
+  EXPECT_NEAR(s.grad.z, 0.0, 1e-12);
+  // Upstream of the plane the integral vanishes.
+  EXPECT_EQ(SuperinclinedTriangleInfluence(a, b, c, {-2, 0, 0}, B).H1, 0.0);
+}
+
+TEST(SuperinclinedInfluence, GradientMatchesCentralDifferences) {
+  double worst = 0;
+  for (const auto& k : SuperinclinedCases(300)) {
+    const SuperinclinedInfluence s = SuperinclinedTriangleInfluence(k.a, k.b, k.c, k.p, k.B);
+    const double h = 1e-6, an[3] = {s.grad.x, s.grad.y, s.grad.z};
+    double err = 0, scale = 1e-3;
+    for (int e = 0; e < 3; ++e) {
+      Point3 pp = k.p, pm = k.p;
+      (&pp.x)[e] += h;
+      (&pm.x)[e] -= h;
+      const double fd = (SuperinclinedTriangleInfluence(k.a, k.b, k.c, pp, k.B).H1 -
+                         SuperinclinedTriangleInfluence(k.a, k.b, k.c, pm, k.B).H1) / (2 * h);
+      err = std::max(err, std::abs(fd - an[e]));
+      scale = std::max(scale, std::abs(an[e]));
+    }
+    worst = std::max(worst, err / scale);
+  }
+  std::printf("  superinclined gradient vs central differences: worst %.2e\n", worst);
+  EXPECT_LT(worst, 2e-6);  // measured 1.1e-7: truncation and round-off of h = 1e-6
+}
+
+TEST(SuperinclinedInfluence, SubinclinedPanelsAreNotEvaluated) {
+  EXPECT_FALSE(SuperinclinedTriangleInfluence({0, 0, 0}, {1, 0.3, 0}, {1, -0.3, 0}, {3, 0, 0}, 2.0).valid);
+}
 }  // namespace
 }  // namespace hypan::kernels
 
