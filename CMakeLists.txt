@@ -29,6 +29,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)   # serial 1.10; the C API behind batch/hdf5_file (RAII)
 find_package(Python 3 REQUIRED COMPONENTS Interpreter)
 
 add_subdirectory(kernels)

@@ -32,7 +32,8 @@ hypan_add_gtest(engine_unit_tests unit
 hypan_add_gtest(batch_unit_tests unit
   unit/job_test.cpp
   unit/cone_cases_test.cpp
-  unit/job_mesh_test.cpp)
+  unit/job_mesh_test.cpp
+  unit/hdf5_results_test.cpp)
 hypan_add_gtest(cone_validation_tests validation
   validation/taylor_maccoll_sp3004_test.cpp
   validation/cone_incidence_sp3007_test.cpp

@@ -1,8 +1,14 @@
 // The `hypan` command: thin layer over hypan::batch. Exit codes: 0 success, 1 internal error,
 // 2 invalid input (option, value or job file), 3 detached shock (`hypan cone`), 4 `hypan run`
-// finished but some cases failed (each has its status and message in the output).
+// finished but some cases failed (each has its status and message in the output), 130 a sweep
+// stopped by Ctrl-C (the finished groups are saved; --resume continues).
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <filesystem>
+#include <unistd.h>
 #include <iostream>
 #include <map>
 #include <numbers>
@@ -14,6 +20,8 @@
 #include <spdlog/spdlog.h>
 
 #include "hypan/batch/cone_cases.h"
+#include "hypan/batch/hdf5_results.h"
+#include "hypan/batch/sweep.h"
 #include "hypan/batch/job.h"
 #include "hypan/batch/mesh_output.h"
 #include "hypan/batch/panel_cases.h"
@@ -29,6 +37,7 @@ constexpr int kExitInternal = 1;
 constexpr int kExitInput = 2;
 constexpr int kExitDetached = 3;
 constexpr int kExitCasesFailed = 4;
+constexpr int kExitInterrupted = 130;  // stopped by Ctrl-C, what was done is saved
 
 struct ConeArgs {
   double mach = 0, half_angle_deg = 0, gamma = 1.4, pivot = 0.0;
@@ -41,9 +50,39 @@ struct MeshArgs {
 };
 
 struct RunArgs {
-  std::string job, cp;
+  std::string job, cp, out;
+  bool json = false, resume = false, quiet = false;
+};
+
+struct InspectArgs {
+  std::string file;
   bool json = false;
 };
+
+// Set by SIGINT during a sweep: the run stops after the group in flight and saves what is done.
+std::atomic<bool> g_stop{false};
+extern "C" void OnInterrupt(int) {
+  g_stop.store(true);
+  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
+}
+
+// One live line on a terminal, plain lines (at most every 2 s, and the last) otherwise.
+void ReportProgress(const hypan::batch::SweepProgress& p) {
+  static auto last = std::chrono::steady_clock::now() - std::chrono::hours(1);
+  const bool tty = isatty(STDERR_FILENO);
+  const auto now = std::chrono::steady_clock::now();
+  const bool final = p.groups_done == p.groups_total;
+  if (!tty && !final && now - last < std::chrono::seconds(2)) return;
+  last = now;
+  const std::string line =
+      fmt::format("hypan: groups {}/{}, cases {}/{}, {:.1f} cases/s, elapsed {:.1f} s, ETA {:.1f} s", p.groups_done,
+                  p.groups_total, p.cases_done, p.cases_total, p.cases_per_s, p.elapsed_s, p.eta_s);
+  if (tty)
+    std::fprintf(stderr, "\r%s\033[K%s", line.c_str(), final ? "\n" : "");
+  else
+    std::fprintf(stderr, "%s\n", line.c_str());
+  std::fflush(stderr);
+}
 
 int RunCone(const ConeArgs& a) {
   using namespace hypan::engine;
@@ -79,8 +118,26 @@ int RunJob(const RunArgs& a) {
   using namespace hypan::batch;
   try {
     const Job job = ParseJobFile(a.job);
+    if (a.quiet) spdlog::set_level(spdlog::level::warn);
     RunResult r;
-    if (IsConeModel(job.method.model)) {
+    if (!a.out.empty()) {
+      SweepOptions o;
+      o.out = a.out;
+      o.resume = a.resume;
+      o.log = [](const std::string& line) { spdlog::info("{}", line); };
+      if (!a.quiet) o.progress = ReportProgress;
+      o.stop = &g_stop;
+      std::signal(SIGINT, OnInterrupt);
+      const SweepOutcome s = RunSweep(job, o);
+      std::signal(SIGINT, SIG_DFL);
+      r = s.result;
+      if (s.interrupted) {
+        spdlog::warn("interrupted: {} of {} groups saved in {}; continue with --resume", s.groups_run + s.groups_resumed,
+                     s.groups_total, a.out);
+        return kExitInterrupted;
+      }
+      spdlog::info("wrote {} cases to {}", r.cases.size(), a.out);
+    } else if (IsConeModel(job.method.model)) {
       if (!a.cp.empty()) spdlog::warn("--cp: the cone models have no panels; no file written");
       r = RunConeJob(job);
     } else {
@@ -107,6 +164,42 @@ int RunJob(const RunArgs& a) {
     return kExitInput;
   } catch (const hypan::engine::InputError& e) {
     spdlog::error("{}: [body] {}: {}", a.job, e.field(), e.what());
+    return kExitInput;
+  } catch (const std::filesystem::filesystem_error& e) {
+    spdlog::error("{}", e.what());
+    return kExitInput;
+  }
+}
+
+int RunInspect(const InspectArgs& a) {
+  using namespace hypan::batch;
+  try {
+    const ResultsSummary s = ReadResultsSummary(a.file);
+    RunResult r;
+    r.cases = s.cases;
+    r.derivatives = s.derivatives;
+    if (s.meta.count("reference_area")) r.reference_area = std::stod(s.meta.at("reference_area"));
+    if (s.meta.count("reference_length")) r.reference_length = std::stod(s.meta.at("reference_length"));
+    if (a.json) {
+      nlohmann::json j = RunResultJson(r);
+      j.erase("reference");
+      j["meta"] = s.meta;
+      j["cp_groups"] = s.cp_groups;
+      std::cout << j.dump(2) << "\n";
+      return 0;
+    }
+    std::cout << fmt::format("{}\n", a.file);
+    for (const auto& [k, v] : s.meta)
+      if (k != "job_text") std::cout << fmt::format("  {:<18} {}\n", k, v);
+    std::cout << fmt::format("  {:<18} {}\n", "cp groups", s.cp_groups);
+    Job job;
+    job.path = a.file;
+    job.method.model = s.meta.count("model") ? s.meta.at("model") : "";
+    job.body.kind = "(from the result file)";
+    std::cout << RunResultTable(job, r);
+    return 0;
+  } catch (const std::runtime_error& e) {
+    spdlog::error("{}", e.what());
     return kExitInput;
   }
 }
@@ -168,6 +261,14 @@ int main(int argc, char** argv) {
   run_cmd->add_option("job", run.job, "job file")->required();
   run_cmd->add_flag("--json", run.json, "print {\"cases\": [...], \"derivatives\": [...]} on stdout");
   run_cmd->add_option("--cp", run.cp, "write the panels' Cp of every case (VTK XML PolyData, .vtp)");
+  run_cmd->add_option("--out", run.out, "write every result to this HDF5 file, checkpointed per group");
+  run_cmd->add_flag("--resume", run.resume, "continue an interrupted --out run of the same job");
+  run_cmd->add_flag("--quiet", run.quiet, "no progress or information lines (errors and warnings only)");
+
+  InspectArgs inspect;
+  auto* inspect_cmd = app.add_subcommand("inspect", "print the tables of a result file (HDF5)");
+  inspect_cmd->add_option("file", inspect.file, "result file written by hypan run --out")->required();
+  inspect_cmd->add_flag("--json", inspect.json, "print {\"cases\", \"derivatives\", \"meta\"} on stdout");
 
   try {
     app.parse(argc, argv);
@@ -183,8 +284,13 @@ int main(int argc, char** argv) {
   }
   try {
     if (cone_cmd->parsed()) return RunCone(cone);
+    if (run_cmd->parsed() && run.resume && run.out.empty()) {
+      spdlog::error("--resume needs --out");
+      return kExitInput;
+    }
     if (run_cmd->parsed()) return RunJob(run);
     if (mesh_cmd->parsed()) return RunMesh(mesh);
+    if (inspect_cmd->parsed()) return RunInspect(inspect);
     std::cout << app.help();
     return 0;
   } catch (const std::exception& e) {

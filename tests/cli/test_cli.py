@@ -197,5 +197,84 @@ class Cli(unittest.TestCase):
             self.assertIn(f"{name}:{line}:", p.stderr)
 
 
+    SWEEP_JOB = ('[body]\nkind = "ogive-cylinder"\nnose_length = 3\ndiameter = 1\ncylinder_length = 4\n'
+                 'axial_panels = 40\ncircumferential_panels = 24\n'
+                 '[flow]\nmach = [1.5, 1.7, 1.9, 2.1, 2.3, 2.5, 2.7, 2.9]\nalpha_deg = [0, 2, 4]\n')
+
+    def test_out_hdf5_is_readable_by_h5py_and_pandas(self):
+        import h5py
+        import pandas as pd
+        name = self.write_job('[body]\nkind = "bent-nose"\nnose_length = 3\ndiameter = 1\ncylinder_length = 3\n'
+                              'nose_deflection_deg = 2\naxial_panels = 16\ncircumferential_panels = 12\n'
+                              '[flow]\nmach = [1.8, 2.2]\nalpha_deg = [0, 2]\n')
+        with tempfile.TemporaryDirectory() as d:
+            out = Path(d) / "r.h5"
+            p = run("run", name, "--out", str(out), "--json", "--quiet")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertEqual(p.stderr, "")
+            j = json.loads(p.stdout)
+            self.assertEqual(sorted(x.name for x in Path(d).iterdir()), ["r.h5"])  # parts merged and removed
+            with h5py.File(out) as f:
+                cases = f["cases"][...]
+                self.assertEqual(len(cases), 4)
+                for row, c in zip(cases, j["cases"]):
+                    for k in ["mach", "alpha_deg", "CN", "CA", "Cm", "Ch", "xcp"]:
+                        self.assertEqual(row[k], c[k])
+                    self.assertEqual(row["status"].decode(), c["status"])
+                self.assertEqual(f["cp/group_0001"].shape, (2, f["geometry/panels"].shape[0]))
+                self.assertEqual(f["cp/group_0001"].attrs["first_case"], 2)
+                self.assertEqual(f["meta"].attrs["complete"], "true")
+                self.assertIn("bent-nose", f["meta"].attrs["job_text"])
+                self.assertEqual(len(f["derivatives"]), 2)
+            df = pd.read_hdf(out, "cases")
+            self.assertEqual(list(df["CN"]), [c["CN"] for c in j["cases"]])
+            p = run("inspect", str(out))
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("Ch", p.stdout)
+            self.assertIn("hypan_version", p.stdout)
+            bad = Path(d) / "bad.h5"
+            bad.write_text("not hdf5")
+            self.assertEqual(run("inspect", str(bad)).returncode, 2)
+
+    def test_killed_run_resumes_to_the_same_file(self):
+        import h5py
+        import signal
+        import time
+        name = self.write_job(self.SWEEP_JOB)
+        with tempfile.TemporaryDirectory() as d:
+            ref = Path(d) / "ref.h5"
+            self.assertEqual(run("run", name, "--out", str(ref), "--quiet").returncode, 0)
+            for sig in (signal.SIGKILL, signal.SIGINT):
+                out = Path(d) / f"run{int(sig)}.h5"
+                parts = Path(str(out) + ".parts")
+                proc = subprocess.Popen([HYPAN, "run", name, "--out", str(out), "--quiet"],
+                                        stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+                deadline = time.time() + 60
+                while time.time() < deadline and len(list(parts.glob("group_*.h5"))) < 2:
+                    time.sleep(0.02)
+                proc.send_signal(sig)
+                proc.wait(timeout=60)
+                done = len(list(parts.glob("group_*.h5")))
+                self.assertGreaterEqual(done, 2)
+                self.assertLess(done, 8, "the run finished before the signal: make the job slower")
+                if sig == signal.SIGINT:  # clean stop: exit 130, a partial file with what was done
+                    self.assertEqual(proc.returncode, 130, proc.stderr.read() if proc.stderr else "")
+                    with h5py.File(out) as f:
+                        self.assertEqual(f["meta"].attrs["complete"], "false")
+                        self.assertEqual(len(f["cases"]), 3 * done)
+                # Without --resume the run refuses to overwrite the parts.
+                p = run("run", name, "--out", str(out), "--quiet")
+                self.assertEqual(p.returncode, 2)
+                self.assertIn("--resume", p.stderr)
+                p = run("run", name, "--out", str(out), "--resume")
+                self.assertEqual(p.returncode, 0, p.stderr)
+                self.assertIn("resuming", p.stderr)
+                self.assertFalse(parts.exists())
+                with h5py.File(out) as a, h5py.File(ref) as b:
+                    self.assertEqual(a["cases"][...].tolist(), b["cases"][...].tolist())
+                    for g in b["cp"]:
+                        self.assertTrue((a["cp"][g][...] == b["cp"][g][...]).all())
+
+
 if __name__ == "__main__":
     unittest.main(argv=[sys.argv[0]], verbosity=2)

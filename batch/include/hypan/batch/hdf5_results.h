@@ -1,0 +1,51 @@
+#pragma once
+// The HDF5 result file of `hypan run --out FILE.h5` (schema: docs/results-hdf5.md) and the
+// per-group part files a sweep checkpoints into. Readable as-is by h5py (structured arrays) and
+// pandas.read_hdf (fixed-length strings, plain compound tables).
+#include <cstddef>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "hypan/batch/run_result.h"
+#include "hypan/engine/surface_mesh.h"
+
+namespace hypan::batch {
+
+// One group's results: the cases and derivatives of one (mach, k), and its panel pressures
+// ([case][panel], empty for the cone models).
+struct GroupResult {
+  std::vector<CaseResult> cases;
+  std::vector<DerivativeRow> derivatives;
+  std::vector<std::vector<double>> cp;
+};
+
+// Messages longer than this are cut (the strings are fixed-length for pandas).
+inline constexpr std::size_t kMessageChars = 512;
+
+// Writes a group part atomically (temporary file, then rename). Throws std::runtime_error.
+void WriteGroupPart(const std::string& path, const GroupResult& g, bool has_hinge);
+GroupResult ReadGroupPart(const std::string& path);
+
+struct ResultsFile {
+  std::vector<GroupResult> groups;            // in group order
+  const engine::SurfaceMesh* mesh = nullptr;  // /geometry, panel models only
+  bool has_hinge = false;
+  double reference_area = 0, reference_length = 0;
+  std::map<std::string, std::string> meta;  // /meta string attributes
+  std::map<std::string, double> meta_numbers;
+};
+// The merged file, atomically.
+void WriteResultsFile(const std::string& path, const ResultsFile& r);
+
+// For `hypan inspect`: the /meta attributes and the tables as text rows.
+struct ResultsSummary {
+  std::map<std::string, std::string> meta;
+  std::vector<CaseResult> cases;
+  std::vector<DerivativeRow> derivatives;
+  bool has_hinge = false;
+  std::size_t cp_groups = 0, panels = 0;
+};
+ResultsSummary ReadResultsSummary(const std::string& path);
+
+}  // namespace hypan::batch

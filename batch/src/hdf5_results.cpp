@@ -1,0 +1,353 @@
+#include "hypan/batch/hdf5_results.h"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <stdexcept>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+namespace hypan::batch {
+namespace {
+
+// An HDF5 identifier closed by the right function when it goes out of scope.
+class Id {
+ public:
+  Id(hid_t id, herr_t (*close)(hid_t), const std::string& what) : id_(id), close_(close) {
+    if (id_ < 0) throw std::runtime_error("HDF5: " + what);
+  }
+  ~Id() {
+    if (id_ >= 0) close_(id_);
+  }
+  Id(const Id&) = delete;
+  Id& operator=(const Id&) = delete;
+  operator hid_t() const { return id_; }
+
+ private:
+  hid_t id_;
+  herr_t (*close_)(hid_t);
+};
+
+void Check(herr_t status, const std::string& what) {
+  if (status < 0) throw std::runtime_error("HDF5: " + what);
+}
+
+// Fixed-size rows, layout shared by the file and memory types (names are the contract).
+struct CaseRow {
+  double mach, alpha_deg, beta_deg, k;
+  char status[8];
+  char message[kMessageChars];
+  double CN, CA, CY, CL, CD, Cm, Cn, Cl, xcp, Ch;
+};
+struct DerivativeRowH5 {
+  double mach, k;
+  char status[8];
+  char message[kMessageChars];
+  double CN_alpha, Cm_alpha, xcp;
+};
+
+hid_t FixedString(std::size_t n) {
+  const hid_t t = H5Tcopy(H5T_C_S1);
+  H5Tset_size(t, n);
+  H5Tset_strpad(t, H5T_STR_NULLPAD);
+  return t;
+}
+
+hid_t CaseType(bool with_hinge) {
+  const hid_t t = H5Tcreate(H5T_COMPOUND, sizeof(CaseRow));
+  const Id s8(FixedString(8), H5Tclose, "string type"), sm(FixedString(kMessageChars), H5Tclose, "string type");
+#define HYPAN_F(name) H5Tinsert(t, #name, HOFFSET(CaseRow, name), H5T_NATIVE_DOUBLE)
+  HYPAN_F(mach), HYPAN_F(alpha_deg), HYPAN_F(beta_deg), HYPAN_F(k);
+  H5Tinsert(t, "status", HOFFSET(CaseRow, status), s8);
+  H5Tinsert(t, "message", HOFFSET(CaseRow, message), sm);
+  HYPAN_F(CN), HYPAN_F(CA), HYPAN_F(CY), HYPAN_F(CL), HYPAN_F(CD), HYPAN_F(Cm), HYPAN_F(Cn), HYPAN_F(Cl), HYPAN_F(xcp);
+  if (with_hinge) HYPAN_F(Ch);
+#undef HYPAN_F
+  return t;
+}
+
+hid_t DerivativeType() {
+  const hid_t t = H5Tcreate(H5T_COMPOUND, sizeof(DerivativeRowH5));
+  const Id s8(FixedString(8), H5Tclose, "string type"), sm(FixedString(kMessageChars), H5Tclose, "string type");
+#define HYPAN_F(name) H5Tinsert(t, #name, HOFFSET(DerivativeRowH5, name), H5T_NATIVE_DOUBLE)
+  HYPAN_F(mach), HYPAN_F(k);
+  H5Tinsert(t, "status", HOFFSET(DerivativeRowH5, status), s8);
+  H5Tinsert(t, "message", HOFFSET(DerivativeRowH5, message), sm);
+  HYPAN_F(CN_alpha), HYPAN_F(Cm_alpha), HYPAN_F(xcp);
+#undef HYPAN_F
+  return t;
+}
+
+template <std::size_t N>
+void Put(char (&dst)[N], const std::string& s) {
+  std::memset(dst, 0, N);
+  std::memcpy(dst, s.data(), std::min(N, s.size()));
+}
+template <std::size_t N>
+std::string Get(const char (&src)[N]) {
+  return std::string(src, strnlen(src, N));
+}
+
+CaseRow ToRow(const CaseResult& c) {
+  CaseRow r{};
+  r.mach = c.mach, r.alpha_deg = c.alpha_deg, r.beta_deg = c.beta_deg, r.k = c.k;
+  Put(r.status, c.status);
+  Put(r.message, c.message);
+  r.CN = c.CN, r.CA = c.CA, r.CY = c.CY, r.CL = c.CL, r.CD = c.CD, r.Cm = c.Cm, r.Cn = c.Cn, r.Cl = c.Cl;
+  r.xcp = c.xcp;
+  r.Ch = c.Ch.value_or(0.0);
+  return r;
+}
+CaseResult FromRow(const CaseRow& r, bool has_hinge) {
+  CaseResult c;
+  c.mach = r.mach, c.alpha_deg = r.alpha_deg, c.beta_deg = r.beta_deg, c.k = r.k;
+  c.status = Get(r.status);
+  c.message = Get(r.message);
+  c.CN = r.CN, c.CA = r.CA, c.CY = r.CY, c.CL = r.CL, c.CD = r.CD, c.Cm = r.Cm, c.Cn = r.Cn, c.Cl = r.Cl;
+  c.xcp = r.xcp;
+  if (has_hinge) c.Ch = r.Ch;
+  return c;
+}
+DerivativeRowH5 ToRow(const DerivativeRow& d) {
+  DerivativeRowH5 r{};
+  r.mach = d.mach, r.k = d.k;
+  Put(r.status, d.status);
+  Put(r.message, d.message);
+  r.CN_alpha = d.CN_alpha, r.Cm_alpha = d.Cm_alpha, r.xcp = d.xcp;
+  return r;
+}
+DerivativeRow FromRow(const DerivativeRowH5& r) {
+  DerivativeRow d;
+  d.mach = r.mach, d.k = r.k;
+  d.status = Get(r.status);
+  d.message = Get(r.message);
+  d.CN_alpha = r.CN_alpha, d.Cm_alpha = r.Cm_alpha, d.xcp = r.xcp;
+  return d;
+}
+
+void WriteTable(hid_t where, const char* name, hid_t type, const void* data, std::size_t rows) {
+  const hsize_t dims[1] = {rows};
+  const Id space(H5Screate_simple(1, dims, nullptr), H5Sclose, "dataspace");
+  const Id set(H5Dcreate2(where, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+               fmt::format("create {}", name));
+  if (rows) Check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), fmt::format("write {}", name));
+}
+
+template <class T>
+std::vector<T> ReadTable(hid_t where, const char* name, hid_t type) {
+  const Id set(H5Dopen2(where, name, H5P_DEFAULT), H5Dclose, fmt::format("open {}", name));
+  const Id space(H5Dget_space(set), H5Sclose, "dataspace");
+  hsize_t dims[1] = {0};
+  H5Sget_simple_extent_dims(space, dims, nullptr);
+  std::vector<T> rows(dims[0]);
+  if (dims[0]) Check(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data()), fmt::format("read {}", name));
+  return rows;
+}
+
+void WriteMatrix(hid_t where, const std::string& name, hid_t type, const void* data, hsize_t rows, hsize_t cols) {
+  const hsize_t dims[2] = {rows, cols};
+  const Id space(H5Screate_simple(2, dims, nullptr), H5Sclose, "dataspace");
+  const Id set(H5Dcreate2(where, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+               "create " + name);
+  if (rows * cols) Check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
+}
+
+void StringAttribute(hid_t where, const std::string& name, const std::string& value) {
+  const Id type(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
+  H5Tset_size(type, H5T_VARIABLE);
+  H5Tset_cset(type, H5T_CSET_UTF8);
+  const Id space(H5Screate(H5S_SCALAR), H5Sclose, "dataspace");
+  const Id attr(H5Acreate2(where, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, "attribute " + name);
+  const char* p = value.c_str();
+  Check(H5Awrite(attr, type, &p), "attribute " + name);
+}
+void NumberAttribute(hid_t where, const std::string& name, double value) {
+  const Id space(H5Screate(H5S_SCALAR), H5Sclose, "dataspace");
+  const Id attr(H5Acreate2(where, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                "attribute " + name);
+  Check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &value), "attribute " + name);
+}
+
+bool HasMember(hid_t set, const char* member) {
+  const Id type(H5Dget_type(set), H5Tclose, "type");
+  return H5Tget_member_index(type, member) >= 0;
+}
+
+// Writes through `fill` into a temporary file next to `path`, then renames it into place.
+template <class F>
+void WriteAtomically(const std::string& path, F fill) {
+  const std::string tmp = fmt::format("{}.tmp-{}", path, static_cast<long>(getpid()));
+  try {
+    {
+      const Id file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose, "create " + tmp);
+      fill(file);
+      Check(H5Fflush(file, H5F_SCOPE_GLOBAL), "flush " + tmp);
+    }
+    std::filesystem::rename(tmp, path);
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
+  }
+}
+
+void WriteGroupTables(hid_t where, const GroupResult& g, bool has_hinge) {
+  std::vector<CaseRow> cases;
+  for (const auto& c : g.cases) cases.push_back(ToRow(c));
+  std::vector<DerivativeRowH5> derivs;
+  for (const auto& d : g.derivatives) derivs.push_back(ToRow(d));
+  const Id ct(CaseType(has_hinge), H5Tclose, "case type"), dt(DerivativeType(), H5Tclose, "derivative type");
+  WriteTable(where, "cases", ct, cases.data(), cases.size());
+  WriteTable(where, "derivatives", dt, derivs.data(), derivs.size());
+}
+
+std::vector<double> Flatten(const std::vector<std::vector<double>>& m) {
+  std::vector<double> out;
+  for (const auto& row : m) out.insert(out.end(), row.begin(), row.end());
+  return out;
+}
+
+}  // namespace
+
+void WriteGroupPart(const std::string& path, const GroupResult& g, bool has_hinge) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors come back as exceptions, not stack dumps
+  WriteAtomically(path, [&](hid_t file) {
+    WriteGroupTables(file, g, has_hinge);
+    if (!g.cp.empty())
+      WriteMatrix(file, "cp", H5T_NATIVE_DOUBLE, Flatten(g.cp).data(), g.cp.size(), g.cp.front().size());
+  });
+}
+
+GroupResult ReadGroupPart(const std::string& path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open " + path);
+  GroupResult g;
+  bool hinge = false;
+  {
+    const Id set(H5Dopen2(file, "cases", H5P_DEFAULT), H5Dclose, "open cases");
+    hinge = HasMember(set, "Ch");
+  }
+  const Id ct(CaseType(true), H5Tclose, "case type"), dt(DerivativeType(), H5Tclose, "derivative type");
+  for (const auto& r : ReadTable<CaseRow>(file, "cases", ct)) g.cases.push_back(FromRow(r, hinge));
+  for (const auto& r : ReadTable<DerivativeRowH5>(file, "derivatives", dt)) g.derivatives.push_back(FromRow(r));
+  if (H5Lexists(file, "cp", H5P_DEFAULT) > 0) {
+    const Id set(H5Dopen2(file, "cp", H5P_DEFAULT), H5Dclose, "open cp");
+    const Id space(H5Dget_space(set), H5Sclose, "dataspace");
+    hsize_t dims[2] = {0, 0};
+    H5Sget_simple_extent_dims(space, dims, nullptr);
+    std::vector<double> flat(dims[0] * dims[1]);
+    if (!flat.empty()) Check(H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, flat.data()), "read cp");
+    for (hsize_t i = 0; i < dims[0]; ++i)
+      g.cp.emplace_back(flat.begin() + static_cast<std::ptrdiff_t>(i * dims[1]),
+                        flat.begin() + static_cast<std::ptrdiff_t>((i + 1) * dims[1]));
+  }
+  return g;
+}
+
+void WriteResultsFile(const std::string& path, const ResultsFile& r) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  WriteAtomically(path, [&](hid_t file) {
+    GroupResult all;
+    for (const auto& g : r.groups) {
+      all.cases.insert(all.cases.end(), g.cases.begin(), g.cases.end());
+      all.derivatives.insert(all.derivatives.end(), g.derivatives.begin(), g.derivatives.end());
+    }
+    WriteGroupTables(file, all, r.has_hinge);
+    // /cp/group_NNNN: [case, panel] of the group's cases, rows first_case .. first_case + n - 1.
+    const Id cp(H5Gcreate2(file, "cp", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "group cp");
+    std::size_t first = 0;
+    for (std::size_t i = 0; i < r.groups.size(); ++i) {
+      const GroupResult& g = r.groups[i];
+      if (!g.cp.empty()) {
+        const std::string name = fmt::format("group_{:04d}", i);
+        WriteMatrix(cp, name, H5T_NATIVE_DOUBLE, Flatten(g.cp).data(), g.cp.size(), g.cp.front().size());
+        const Id set(H5Dopen2(cp, name.c_str(), H5P_DEFAULT), H5Dclose, "open " + name);
+        NumberAttribute(set, "first_case", static_cast<double>(first));
+        if (!g.derivatives.empty()) {
+          NumberAttribute(set, "mach", g.derivatives.front().mach);
+          NumberAttribute(set, "k", g.derivatives.front().k);
+        }
+      }
+      first += g.cases.size();
+    }
+    const Id geo(H5Gcreate2(file, "geometry", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "group geometry");
+    if (r.mesh) {
+      const engine::SurfaceMesh& m = *r.mesh;
+      std::vector<double> v, nrm, area;
+      std::vector<int> tri;
+      for (const auto& p : m.vertices) v.insert(v.end(), {p.x(), p.y(), p.z()});
+      for (const auto& t : m.triangles) {
+        tri.insert(tri.end(), {t[0], t[1], t[2]});
+        const Eigen::Vector3d n = engine::TriangleNormal(m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]);
+        nrm.insert(nrm.end(), {n.x(), n.y(), n.z()});
+        area.push_back(engine::TriangleArea(m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]));
+      }
+      WriteMatrix(geo, "vertices", H5T_NATIVE_DOUBLE, v.data(), m.vertices.size(), 3);
+      WriteMatrix(geo, "panels", H5T_NATIVE_INT, tri.data(), m.triangles.size(), 3);
+      WriteMatrix(geo, "normals", H5T_NATIVE_DOUBLE, nrm.data(), m.triangles.size(), 3);
+      WriteMatrix(geo, "areas", H5T_NATIVE_DOUBLE, area.data(), m.triangles.size(), 1);
+      WriteMatrix(geo, "components", H5T_NATIVE_INT, m.component.data(), m.component.size(), 1);
+      std::string names;
+      for (const auto& c : m.component_names) names += (names.empty() ? "" : ",") + c;
+      StringAttribute(geo, "component_names", names);
+      NumberAttribute(geo, "mirror_y", m.mirror_y ? 1.0 : 0.0);
+    }
+    const Id meta(H5Gcreate2(file, "meta", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "group meta");
+    for (const auto& [k, v] : r.meta) StringAttribute(meta, k, v);
+    for (const auto& [k, v] : r.meta_numbers) NumberAttribute(meta, k, v);
+    NumberAttribute(meta, "reference_area", r.reference_area);
+    NumberAttribute(meta, "reference_length", r.reference_length);
+  });
+}
+
+ResultsSummary ReadResultsSummary(const std::string& path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open " + path + " (not an HDF5 file?)");
+  ResultsSummary s;
+  {
+    const Id set(H5Dopen2(file, "cases", H5P_DEFAULT), H5Dclose, path + ": no /cases table");
+    s.has_hinge = HasMember(set, "Ch");
+  }
+  const Id ct(CaseType(true), H5Tclose, "case type"), dt(DerivativeType(), H5Tclose, "derivative type");
+  for (const auto& r : ReadTable<CaseRow>(file, "cases", ct)) s.cases.push_back(FromRow(r, s.has_hinge));
+  for (const auto& r : ReadTable<DerivativeRowH5>(file, "derivatives", dt)) s.derivatives.push_back(FromRow(r));
+  if (H5Lexists(file, "cp", H5P_DEFAULT) > 0) {
+    const Id cp(H5Gopen2(file, "cp", H5P_DEFAULT), H5Gclose, "open cp");
+    H5G_info_t info;
+    Check(H5Gget_info(cp, &info), "cp info");
+    s.cp_groups = info.nlinks;
+  }
+  if (H5Lexists(file, "meta", H5P_DEFAULT) > 0) {
+    const Id meta(H5Gopen2(file, "meta", H5P_DEFAULT), H5Gclose, "open meta");
+    H5O_info_t oinfo;
+    Check(H5Oget_info2(meta, &oinfo, H5O_INFO_NUM_ATTRS), "meta info");
+    for (hsize_t i = 0; i < oinfo.num_attrs; ++i) {
+      const Id attr(H5Aopen_by_idx(meta, ".", H5_INDEX_NAME, H5_ITER_INC, i, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+                    "attribute");
+      char name[256] = {0};
+      H5Aget_name(attr, sizeof name, name);
+      const Id type(H5Aget_type(attr), H5Tclose, "attribute type");
+      if (H5Tget_class(type) == H5T_STRING) {
+        const Id mem(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
+        H5Tset_size(mem, H5T_VARIABLE);
+        H5Tset_cset(mem, H5T_CSET_UTF8);
+        char* value = nullptr;
+        Check(H5Aread(attr, mem, &value), "read attribute");
+        s.meta[name] = value ? value : "";
+        H5free_memory(value);
+      } else {
+        double value = 0;
+        Check(H5Aread(attr, H5T_NATIVE_DOUBLE, &value), "read attribute");
+        s.meta[name] = fmt::format("{}", value);
+      }
+    }
+  }
+  return s;
+}
+
+}  // namespace hypan::batch

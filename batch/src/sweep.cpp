@@ -1,0 +1,190 @@
+#include "hypan/batch/sweep.h"
+
+#include <chrono>
+#include <ctime>
+#include <optional>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "hypan/batch/cone_cases.h"
+#include "hypan/batch/hdf5_results.h"
+#include "hypan/batch/panel_cases.h"
+#include "hypan/engine/bodies.h"
+#include "hypan/version.h"
+
+namespace hypan::batch {
+namespace fs = std::filesystem;
+namespace {
+
+std::string Now() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+std::string ReadText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void WriteText(const fs::path& p, const std::string& text) {
+  const fs::path tmp = p.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << text;
+    if (!out) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
+  }
+  fs::rename(tmp, p);
+}
+
+struct Group {
+  double mach, k;
+};
+
+GroupResult RunGroup(const Job& job, const Group& g) {
+  Job one = job;
+  one.flow.mach = {g.mach};
+  one.flow.k = {g.k};
+  RunResult r;
+  if (IsConeModel(job.method.model)) {
+    r = RunConeJob(one);
+  } else {
+    PanelRunOptions o;
+    o.keep_cp = true;
+    r = RunPanelJob(one, o);
+  }
+  GroupResult out{std::move(r.cases), std::move(r.derivatives), {}};
+  for (auto& f : r.cp_fields) out.cp.push_back(std::move(f.cp));
+  return out;
+}
+
+}  // namespace
+
+std::string PartsFolder(const std::string& out) { return out + ".parts"; }
+
+SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::string started = Now();
+  std::vector<Group> groups;
+  for (double m : job.flow.mach)
+    for (double k : job.flow.k) groups.push_back({m, k});
+  const std::size_t per_group = job.flow.alpha_deg.size() * job.flow.beta_deg.size();
+
+  const fs::path parts = PartsFolder(opt.out);
+  const fs::path job_copy = parts / "job.toml";
+  if (fs::exists(parts)) {
+    if (!opt.resume)
+      throw JobError(fmt::format("{}: an interrupted run left {}; continue it with --resume, or delete the folder",
+                                 opt.out, parts.string()));
+    if (ReadText(job_copy) != job.text)
+      throw JobError(fmt::format("{}: {} belongs to a different job text; --resume needs the same job file",
+                                 opt.out, parts.string()));
+  } else {
+    fs::create_directories(parts);
+    WriteText(job_copy, job.text);
+  }
+
+  // Geometry and hinge for the merged file (panel models).
+  std::optional<engine::BodySurface> surface;
+  if (!IsConeModel(job.method.model)) surface = engine::MakeBodySurface(job.body);
+  const bool has_hinge = !IsConeModel(job.method.model) && job.body.kind == "bent-nose";
+
+  SweepOutcome outcome;
+  outcome.groups_total = groups.size();
+  std::vector<GroupResult> done(groups.size());
+  std::vector<bool> have(groups.size(), false);
+  SweepProgress prog;
+  prog.groups_total = groups.size();
+  prog.cases_total = groups.size() * per_group;
+  std::size_t cases_computed = 0;
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    const fs::path part = parts / fmt::format("group_{:04d}.h5", i);
+    if (fs::exists(part)) {
+      done[i] = ReadGroupPart(part.string());
+      have[i] = true;
+      ++outcome.groups_resumed;
+    }
+  }
+  if (outcome.groups_resumed && opt.log)
+    opt.log(fmt::format("resuming: {} of {} groups already done", outcome.groups_resumed, groups.size()));
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    if (have[i]) {
+      prog.groups_done++;
+      prog.cases_done += done[i].cases.size();
+      continue;
+    }
+    if (opt.stop && opt.stop->load()) {
+      outcome.interrupted = true;
+      break;
+    }
+    done[i] = RunGroup(job, groups[i]);
+    WriteGroupPart((parts / fmt::format("group_{:04d}.h5", i)).string(), done[i], has_hinge);
+    have[i] = true;
+    ++outcome.groups_run;
+    ++prog.groups_done;
+    prog.cases_done += done[i].cases.size();
+    cases_computed += done[i].cases.size();
+    prog.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    prog.cases_per_s = cases_computed / std::max(prog.elapsed_s, 1e-9);
+    prog.eta_s = (prog.cases_total - prog.cases_done) / std::max(prog.cases_per_s, 1e-9);
+    if (opt.progress) opt.progress(prog);
+  }
+
+  ResultsFile file;
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    if (!have[i]) continue;
+    file.groups.push_back(done[i]);
+    auto& r = outcome.result;
+    r.cases.insert(r.cases.end(), done[i].cases.begin(), done[i].cases.end());
+    r.derivatives.insert(r.derivatives.end(), done[i].derivatives.begin(), done[i].derivatives.end());
+  }
+  // Reference values as the models resolve them (the run of a first group; cheap for cones).
+  {
+    Job one = job;
+    one.flow.mach = {job.flow.mach.front()};
+    one.flow.alpha_deg = {0.0};
+    one.flow.beta_deg = {0.0};
+    one.flow.k = {job.flow.k.front()};
+    if (IsConeModel(job.method.model)) {
+      const RunResult r = RunConeJob(one);
+      outcome.result.reference_area = r.reference_area;
+      outcome.result.reference_length = r.reference_length;
+    } else {
+      const double rb = engine::BaseRadius(job.body);
+      outcome.result.reference_area = job.reference.area.value_or(3.141592653589793 * rb * rb);
+      outcome.result.reference_length = job.reference.length.value_or(engine::BodyLength(job.body));
+    }
+  }
+  file.mesh = surface ? &surface->mesh : nullptr;
+  file.has_hinge = has_hinge;
+  file.reference_area = outcome.result.reference_area;
+  file.reference_length = outcome.result.reference_length;
+  char host[256] = {0};
+  gethostname(host, sizeof host - 1);
+  file.meta = {{"hypan_version", kVersion},
+               {"git_revision", kGitRevision},
+               {"job_path", job.path},
+               {"job_text", job.text},
+               {"model", job.method.model},
+               {"start_time", started},
+               {"end_time", Now()},
+               {"host", host},
+               {"complete", outcome.interrupted ? "false" : "true"}};
+  file.meta_numbers = {{"threads", static_cast<double>(std::thread::hardware_concurrency())},
+                       {"ranks", 1.0},
+                       {"groups", static_cast<double>(file.groups.size())},
+                       {"groups_total", static_cast<double>(groups.size())}};
+  WriteResultsFile(opt.out, file);
+  if (!outcome.interrupted) fs::remove_all(parts);
+  return outcome;
+}
+
+}  // namespace hypan::batch
