@@ -38,13 +38,7 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 
 }  // namespace
 
-RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
-  if (IsConeModel(job.method.model))
-    throw JobError(fmt::format("{}: model '{}' is not a panel model", job.path, job.method.model));
-  const engine::BodySurface surface = engine::MakeBodySurface(job.body);
-  const engine::Panels panels = engine::MakePanels(surface.mesh);
-
-  RunResult out;
+engine::LoadReference PanelReference(const Job& job) {
   engine::LoadReference ref;
   if (job.reference.area) {
     ref.area = *job.reference.area;
@@ -55,6 +49,17 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
   ref.length = job.reference.length.value_or(engine::BodyLength(job.body));
   ref.moment_center = {job.reference.moment_center[0], job.reference.moment_center[1],
                        job.reference.moment_center[2]};
+  return ref;
+}
+
+RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
+  if (IsConeModel(job.method.model))
+    throw JobError(fmt::format("{}: model '{}' is not a panel model", job.path, job.method.model));
+  const engine::BodySurface surface = engine::MakeBodySurface(job.body);
+  const engine::Panels panels = engine::MakePanels(surface.mesh);
+
+  RunResult out;
+  const engine::LoadReference ref = PanelReference(job);
   out.reference_area = ref.area;
   out.reference_length = ref.length;
 

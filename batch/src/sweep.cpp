@@ -146,22 +146,20 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
     r.cases.insert(r.cases.end(), done[i].cases.begin(), done[i].cases.end());
     r.derivatives.insert(r.derivatives.end(), done[i].derivatives.begin(), done[i].derivatives.end());
   }
-  // Reference values as the models resolve them (the run of a first group; cheap for cones).
-  {
+  // Reference values as the models resolve them (for a cone model: one trivial case).
+  if (IsConeModel(job.method.model)) {
     Job one = job;
     one.flow.mach = {job.flow.mach.front()};
     one.flow.alpha_deg = {0.0};
     one.flow.beta_deg = {0.0};
     one.flow.k = {job.flow.k.front()};
-    if (IsConeModel(job.method.model)) {
-      const RunResult r = RunConeJob(one);
-      outcome.result.reference_area = r.reference_area;
-      outcome.result.reference_length = r.reference_length;
-    } else {
-      const double rb = engine::BaseRadius(job.body);
-      outcome.result.reference_area = job.reference.area.value_or(3.141592653589793 * rb * rb);
-      outcome.result.reference_length = job.reference.length.value_or(engine::BodyLength(job.body));
-    }
+    const RunResult r = RunConeJob(one);
+    outcome.result.reference_area = r.reference_area;
+    outcome.result.reference_length = r.reference_length;
+  } else {
+    const engine::LoadReference ref = PanelReference(job);
+    outcome.result.reference_area = ref.area;
+    outcome.result.reference_length = ref.length;
   }
   file.mesh = surface ? &surface->mesh : nullptr;
   file.has_hinge = has_hinge;

@@ -7,6 +7,7 @@
 
 #include "hypan/batch/job.h"
 #include "hypan/batch/run_result.h"
+#include "hypan/engine/loads.h"
 
 namespace hypan::batch {
 
@@ -16,6 +17,10 @@ struct PanelRunOptions {
   // Progress and diagnostics (one line per Mach number), e.g. to a log; may be empty.
   std::function<void(const std::string&)> log;
 };
+
+// The job's reference area, length and moment centre as the panel models resolve them (base area
+// and body length by default).
+engine::LoadReference PanelReference(const Job& job);
 
 // Throws JobError for a cone model, engine::InputError for a body that cannot be paneled.
 RunResult RunPanelJob(const Job& job, const PanelRunOptions& options = {});
