@@ -11,6 +11,7 @@
 #include <unistd.h>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <numbers>
 #include <string>
 
@@ -21,6 +22,7 @@
 
 #include "hypan/batch/cone_cases.h"
 #include "hypan/batch/hdf5_results.h"
+#include "hypan/batch/mpi_team.h"
 #include "hypan/batch/sweep.h"
 #include "hypan/batch/job.h"
 #include "hypan/batch/mesh_output.h"
@@ -50,9 +52,12 @@ struct MeshArgs {
 };
 
 struct RunArgs {
-  std::string job, cp, out;
+  std::string job, cp, out, shard;
   bool json = false, resume = false, quiet = false;
 };
+
+// Set when launched by mpirun: the ranks share the sweep, rank 0 writes and prints.
+hypan::batch::MpiSession* g_mpi = nullptr;
 
 struct InspectArgs {
   std::string file;
@@ -124,19 +129,31 @@ int RunJob(const RunArgs& a) {
       SweepOptions o;
       o.out = a.out;
       o.resume = a.resume;
+      if (g_mpi) o.team = g_mpi->Team();
+      if (!a.shard.empty()) {
+        int i = -1, n = 0;
+        char tail = 0;
+        if (std::sscanf(a.shard.c_str(), "%d/%d%c", &i, &n, &tail) != 2 || n < 1 || i < 0 || i >= n) {
+          spdlog::error("--shard {}: expected i/n with 0 <= i < n", a.shard);
+          return kExitInput;
+        }
+        o.shard = i;
+        o.shards = n;
+      }
       o.log = [](const std::string& line) { spdlog::info("{}", line); };
       if (!a.quiet) o.progress = ReportProgress;
       o.stop = &g_stop;
       std::signal(SIGINT, OnInterrupt);
       const SweepOutcome s = RunSweep(job, o);
       std::signal(SIGINT, SIG_DFL);
+      if (g_mpi && g_mpi->rank() != 0) return s.interrupted ? kExitInterrupted : 0;  // rank 0 reports
       r = s.result;
       if (s.interrupted) {
         spdlog::warn("interrupted: {} of {} groups saved in {}; continue with --resume", s.groups_run + s.groups_resumed,
                      s.groups_total, a.out);
         return kExitInterrupted;
       }
-      spdlog::info("wrote {} cases to {}", r.cases.size(), a.out);
+      if (s.wrote_file) spdlog::info("wrote {} cases to {}", r.cases.size(), a.out);
     } else if (IsConeModel(job.method.model)) {
       if (!a.cp.empty()) spdlog::warn("--cp: the cone models have no panels; no file written");
       r = RunConeJob(job);
@@ -236,6 +253,9 @@ int main(int argc, char** argv) {
   // Logs go to stderr so that stdout carries only tables or JSON.
   spdlog::set_default_logger(spdlog::stderr_color_mt("hypan"));
   spdlog::set_pattern("hypan: %^%l%$: %v");
+  const std::unique_ptr<hypan::batch::MpiSession> mpi = hypan::batch::MpiSession::StartIfLaunched(argc, argv);
+  g_mpi = mpi.get();
+  if (g_mpi && g_mpi->rank() != 0) spdlog::set_level(spdlog::level::warn);
 
   CLI::App app{"hypan: unified supersonic/hypersonic panel aerodynamics"};
   app.require_subcommand(0, 1);
@@ -264,6 +284,8 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--out", run.out, "write every result to this HDF5 file, checkpointed per group");
   run_cmd->add_flag("--resume", run.resume, "continue an interrupted --out run of the same job");
   run_cmd->add_flag("--quiet", run.quiet, "no progress or information lines (errors and warnings only)");
+  run_cmd->add_option("--shard", run.shard,
+                      "i/n: run only the groups g with g % n == i (job arrays; the slices share FILE.h5.parts)");
 
   InspectArgs inspect;
   auto* inspect_cmd = app.add_subcommand("inspect", "print the tables of a result file (HDF5)");
@@ -282,6 +304,10 @@ int main(int argc, char** argv) {
     spdlog::error("{}", e.what());
     return kExitInput;
   }
+  if (g_mpi && g_mpi->size() > 1 && !(run_cmd->parsed() && !run.out.empty())) {
+    if (g_mpi->rank() == 0) spdlog::error("under mpirun only `hypan run JOB.toml --out FILE.h5` is shared by the ranks");
+    return kExitInput;
+  }
   try {
     if (cone_cmd->parsed()) return RunCone(cone);
     if (run_cmd->parsed() && run.resume && run.out.empty()) {
@@ -295,6 +321,7 @@ int main(int argc, char** argv) {
     return 0;
   } catch (const std::exception& e) {
     spdlog::error("internal error: {}", e.what());
+    if (g_mpi && g_mpi->size() > 1) g_mpi->Abort(kExitInternal);  // the other ranks may wait in a barrier
     return kExitInternal;
   }
 }

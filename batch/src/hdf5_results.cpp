@@ -155,7 +155,7 @@ void WriteMatrix(hid_t where, const std::string& name, hid_t type, const void* d
   const Id space(H5Screate_simple(2, dims, nullptr), H5Sclose, "dataspace");
   const Id set(H5Dcreate2(where, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
                "create " + name);
-  if (rows * cols) Check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
+  if (rows > 0 && cols > 0) Check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
 }
 
 void StringAttribute(hid_t where, const std::string& name, const std::string& value) {

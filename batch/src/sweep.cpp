@@ -73,24 +73,39 @@ std::string PartsFolder(const std::string& out) { return out + ".parts"; }
 SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
   const auto start = std::chrono::steady_clock::now();
   const std::string started = Now();
+  const SweepTeam& team = opt.team;
+  auto barrier = [&] {
+    if (team.barrier) team.barrier();
+  };
+  long long local_claims = 0;
+  auto claim = [&] { return team.claim ? team.claim() : local_claims++; };
+  if (opt.shards < 1 || opt.shard < 0 || opt.shard >= opt.shards)
+    throw JobError(fmt::format("--shard {}/{}: need 0 <= i < n", opt.shard, opt.shards));
   std::vector<Group> groups;
   for (double m : job.flow.mach)
     for (double k : job.flow.k) groups.push_back({m, k});
   const std::size_t per_group = job.flow.alpha_deg.size() * job.flow.beta_deg.size();
+  auto mine = [&](std::size_t g) { return static_cast<int>(g % static_cast<std::size_t>(opt.shards)) == opt.shard; };
+  auto part_of = [&](std::size_t g) { return PartsFolder(opt.out) + fmt::format("/group_{:04d}.h5", g); };
 
+  // Every member checks the folder as it was before anyone touched it; then one creates it.
   const fs::path parts = PartsFolder(opt.out);
   const fs::path job_copy = parts / "job.toml";
-  if (fs::exists(parts)) {
-    if (!opt.resume)
+  barrier();
+  const bool existed = fs::exists(parts);
+  barrier();
+  if (existed) {
+    if (!opt.resume && opt.shards == 1)
       throw JobError(fmt::format("{}: an interrupted run left {}; continue it with --resume, or delete the folder",
                                  opt.out, parts.string()));
     if (ReadText(job_copy) != job.text)
       throw JobError(fmt::format("{}: {} belongs to a different job text; --resume needs the same job file",
                                  opt.out, parts.string()));
-  } else {
+  } else if (team.rank == 0) {
     fs::create_directories(parts);
-    WriteText(job_copy, job.text);
+    WriteText(job_copy, job.text);  // atomic: a concurrent slice sees all of it or nothing
   }
+  barrier();
 
   // Geometry and hinge for the merged file (panel models).
   std::optional<engine::BodySurface> surface;
@@ -101,42 +116,70 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
   outcome.groups_total = groups.size();
   std::vector<GroupResult> done(groups.size());
   std::vector<bool> have(groups.size(), false);
-  SweepProgress prog;
-  prog.groups_total = groups.size();
-  prog.cases_total = groups.size() * per_group;
-  std::size_t cases_computed = 0;
+  std::vector<std::size_t> pending;
   for (std::size_t i = 0; i < groups.size(); ++i) {
-    const fs::path part = parts / fmt::format("group_{:04d}.h5", i);
-    if (fs::exists(part)) {
-      done[i] = ReadGroupPart(part.string());
-      have[i] = true;
+    if (!mine(i)) continue;
+    if (fs::exists(part_of(i)))
       ++outcome.groups_resumed;
-    }
+    else
+      pending.push_back(i);
   }
+  barrier();  // every member has the same pending list before any part is written
   if (outcome.groups_resumed && opt.log)
     opt.log(fmt::format("resuming: {} of {} groups already done", outcome.groups_resumed, groups.size()));
-  for (std::size_t i = 0; i < groups.size(); ++i) {
-    if (have[i]) {
-      prog.groups_done++;
-      prog.cases_done += done[i].cases.size();
-      continue;
-    }
-    if (opt.stop && opt.stop->load()) {
-      outcome.interrupted = true;
-      break;
-    }
+
+  SweepProgress prog;
+  prog.groups_total = pending.size();
+  prog.cases_total = pending.size() * per_group;
+  bool stopped = false;
+  while (!(opt.stop && opt.stop->load())) {
+    const long long c = claim();
+    if (c < 0 || static_cast<std::size_t>(c) >= pending.size()) break;
+    const std::size_t i = pending[static_cast<std::size_t>(c)];
     done[i] = RunGroup(job, groups[i]);
-    WriteGroupPart((parts / fmt::format("group_{:04d}.h5", i)).string(), done[i], has_hinge);
+    WriteGroupPart(part_of(i), done[i], has_hinge);
     have[i] = true;
     ++outcome.groups_run;
-    ++prog.groups_done;
-    prog.cases_done += done[i].cases.size();
-    cases_computed += done[i].cases.size();
+    // With several members the shared counter is the global measure: groups claimed so far.
+    prog.groups_done = team.size > 1 ? static_cast<std::size_t>(c) + 1 : prog.groups_done + 1;
+    prog.cases_done = prog.groups_done * per_group;
     prog.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    prog.cases_per_s = cases_computed / std::max(prog.elapsed_s, 1e-9);
+    prog.cases_per_s = prog.cases_done / std::max(prog.elapsed_s, 1e-9);
     prog.eta_s = (prog.cases_total - prog.cases_done) / std::max(prog.cases_per_s, 1e-9);
-    if (opt.progress) opt.progress(prog);
+    if (opt.progress && team.rank == 0) opt.progress(prog);
   }
+  stopped = opt.stop && opt.stop->load();
+  barrier();
+  outcome.interrupted = team.any ? team.any(stopped) : stopped;
+  if (team.rank != 0) return outcome;  // the first member merges
+
+  // Whatever is on disk now: this member's groups in memory, the others' from their parts.
+  bool all = true;
+  for (std::size_t i = 0; i < groups.size(); ++i) {
+    if (have[i]) continue;
+    if (fs::exists(part_of(i))) {
+      done[i] = ReadGroupPart(part_of(i));
+      have[i] = true;
+    } else {
+      all = false;
+    }
+  }
+  if (opt.shards > 1 && !all) {
+    std::size_t missing = 0;
+    for (bool h : have) missing += !h;
+    if (opt.log)
+      opt.log(fmt::format("shard {}/{} done; {} groups of other shards still missing, so {} is left to the "
+                          "shard that completes the set",
+                          opt.shard, opt.shards, missing, opt.out));
+    for (std::size_t i = 0; i < groups.size(); ++i)
+      if (have[i] && mine(i)) {
+        outcome.result.cases.insert(outcome.result.cases.end(), done[i].cases.begin(), done[i].cases.end());
+        outcome.result.derivatives.insert(outcome.result.derivatives.end(), done[i].derivatives.begin(),
+                                          done[i].derivatives.end());
+      }
+    return outcome;
+  }
+  if (!all && !outcome.interrupted) outcome.interrupted = true;  // a member stopped early
 
   ResultsFile file;
   for (std::size_t i = 0; i < groups.size(); ++i) {
@@ -177,11 +220,15 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
                {"host", host},
                {"complete", outcome.interrupted ? "false" : "true"}};
   file.meta_numbers = {{"threads", static_cast<double>(std::thread::hardware_concurrency())},
-                       {"ranks", 1.0},
+                       {"ranks", static_cast<double>(team.size)},
+                       {"shards", static_cast<double>(opt.shards)},
                        {"groups", static_cast<double>(file.groups.size())},
                        {"groups_total", static_cast<double>(groups.size())}};
   WriteResultsFile(opt.out, file);
-  if (!outcome.interrupted) fs::remove_all(parts);
+  outcome.wrote_file = true;
+  // Slices of a job array may still be reading parts: they keep the folder (same job text,
+  // so a later slice or --resume run reuses it).
+  if (!outcome.interrupted && opt.shards == 1) fs::remove_all(parts);
   return outcome;
 }
 

@@ -276,5 +276,42 @@ class Cli(unittest.TestCase):
                         self.assertTrue((a["cp"][g][...] == b["cp"][g][...]).all())
 
 
+    def test_two_mpi_ranks_and_two_shards_equal_one_process(self):
+        import h5py
+        import os
+        import shutil
+        name = self.write_job(self.SWEEP_JOB)
+        env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+                   OMPI_MCA_btl="self,vader", OMPI_MCA_btl_vader_single_copy_mechanism="none",
+                   OMPI_MCA_oob_tcp_if_include="lo", OMPI_MCA_rmaps_base_oversubscribe="1",
+                   # Under the sanitizer build: Open MPI's own allocations (from components it has
+                   # unloaded, so no suppression can name them) are reported as leaks at exit.
+                   ASAN_OPTIONS=os.environ.get("ASAN_OPTIONS", "") + ":detect_leaks=0")
+        with tempfile.TemporaryDirectory() as d:
+            ref, par, sh = Path(d) / "ref.h5", Path(d) / "mpi.h5", Path(d) / "shard.h5"
+            self.assertEqual(run("run", name, "--out", str(ref), "--quiet").returncode, 0)
+            mpirun = shutil.which("mpirun")
+            self.assertIsNotNone(mpirun, "mpirun (openmpi-bin) is a dependency")
+            p = subprocess.run([mpirun, "-n", "2", HYPAN, "run", name, "--out", str(par), "--quiet"],
+                               capture_output=True, text=True, timeout=300, env=env)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            # Job-array slices: the first leaves the file to the slice that completes the set.
+            p0 = run("run", name, "--out", str(sh), "--shard", "0/2")
+            self.assertEqual(p0.returncode, 0, p0.stderr)
+            self.assertFalse(sh.exists())
+            self.assertIn("still missing", p0.stderr)
+            p1 = run("run", name, "--out", str(sh), "--shard", "1/2", "--quiet")
+            self.assertEqual(p1.returncode, 0, p1.stderr)
+            self.assertEqual(run("run", name, "--out", str(sh), "--shard", "2/2").returncode, 2)
+            with h5py.File(ref) as a:
+                for other in (par, sh):
+                    with h5py.File(other) as b:
+                        self.assertEqual(a["cases"][...].tolist(), b["cases"][...].tolist())
+                        for g in a["cp"]:
+                            self.assertTrue((a["cp"][g][...] == b["cp"][g][...]).all())
+                with h5py.File(par) as b:
+                    self.assertEqual(b["meta"].attrs["ranks"], 2)
+
+
 if __name__ == "__main__":
     unittest.main(argv=[sys.argv[0]], verbosity=2)
