@@ -27,7 +27,7 @@ const std::map<std::string, std::vector<std::string>>& ValidKeys() {
       {"flow", {"mach", "alpha_deg", "beta_deg", "k", "gamma"}},
       {"reference", {"area", "length", "moment_center"}},
       {"method", {"model", "pressure", "base_pressure"}},
-      {"output", {"cp"}},
+      {"output", {"cp", "store_cp"}},
   };
   return keys;
 }
@@ -367,6 +367,11 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
       const auto v = n->value<std::string>();
       if (!v || v->empty()) r.Fail(n->source(), "'cp' must be a file name (.vtp)");
       job.output.cp_vtp = *v;
+    }
+    if (const auto* n = output->get("store_cp")) {
+      const auto v = n->value<bool>();
+      if (!v) r.Fail(n->source(), "'store_cp' must be true or false");
+      job.output.store_cp = *v;
     }
   }
   if (purpose == JobPurpose::kRun && job.body.kind == "mesh" && (!job.reference.area || !job.reference.length)) {

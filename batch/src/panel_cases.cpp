@@ -103,6 +103,8 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
                                 st.blocks.largest_block, Seconds(start)));
       }
       const double vacuum_cp = kernels::VacuumCp(mach, job.flow.gamma);
+      const auto cases_start = std::chrono::steady_clock::now();
+      const std::size_t cases_before = out.cases.size();
       for (double alpha_deg : job.flow.alpha_deg) {
         for (double beta_deg : job.flow.beta_deg) {
           CaseResult r = StartCase(mach, alpha_deg, beta_deg, k, d);
@@ -152,6 +154,9 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
           out.cases.push_back(r);
         }
       }
+      if (model && options.log)
+        options.log(fmt::format("M = {}: {} cases (Cp, derivatives, loads) in {:.3f} s", mach,
+                                out.cases.size() - cases_before, Seconds(cases_start)));
     }
   }
   if (!options.cp_vtp.empty()) {

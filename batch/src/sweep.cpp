@@ -49,7 +49,7 @@ struct Group {
   double mach, k;
 };
 
-GroupResult RunGroup(const Job& job, const Group& g) {
+GroupResult RunGroup(const Job& job, const Group& g, const std::function<void(const std::string&)>& log) {
   Job one = job;
   one.flow.mach = {g.mach};
   one.flow.k = {g.k};
@@ -58,7 +58,8 @@ GroupResult RunGroup(const Job& job, const Group& g) {
     r = RunConeJob(one);
   } else {
     PanelRunOptions o;
-    o.keep_cp = true;
+    o.keep_cp = job.output.store_cp;
+    o.log = log;
     r = RunPanelJob(one, o);
   }
   GroupResult out{std::move(r.cases), std::move(r.derivatives), {}};
@@ -136,7 +137,7 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
     const long long c = claim();
     if (c < 0 || static_cast<std::size_t>(c) >= pending.size()) break;
     const std::size_t i = pending[static_cast<std::size_t>(c)];
-    done[i] = RunGroup(job, groups[i]);
+    done[i] = RunGroup(job, groups[i], opt.log);
     WriteGroupPart(part_of(i), done[i], has_hinge);
     have[i] = true;
     ++outcome.groups_run;

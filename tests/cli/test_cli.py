@@ -85,7 +85,7 @@ class Cli(unittest.TestCase):
         for job in sorted((SOURCE / "jobs").glob("*.toml")):
             p = run("mesh", str(job), "--json")
             self.assertEqual(p.returncode, 0, f"{job}: {p.stderr}")
-            if "[flow]" in job.read_text():
+            if "[flow]" in job.read_text() and "# tests: mesh only" not in job.read_text():
                 p = run("run", str(job))
                 # 4: finished, some cases failed on purpose (e.g. linear theory past superinclination)
                 self.assertIn(p.returncode, (0, 4), f"{job}: {p.stderr}")
@@ -228,6 +228,11 @@ class Cli(unittest.TestCase):
                 self.assertEqual(len(f["derivatives"]), 2)
             df = pd.read_hdf(out, "cases")
             self.assertEqual(list(df["CN"]), [c["CN"] for c in j["cases"]])
+            plot = subprocess.run([sys.executable, str(SOURCE / "python" / "plot_results.py"), str(out),
+                                   "--out", d], capture_output=True, text=True, timeout=120)
+            self.assertEqual(plot.returncode, 0, plot.stderr)
+            for png in ["derivatives.png", "cp_meridians.png"]:
+                self.assertGreater((Path(d) / png).stat().st_size, 10000)
             p = run("inspect", str(out))
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("Ch", p.stdout)

@@ -37,7 +37,7 @@ Case RandomCase(double M, unsigned seed, int n, bool near_sonic_edges) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> U(-1, 1);
   const double B = std::sqrt(M * M - 1);
-  Case c{SourcePanelSet(B), {}};
+  Case c{SourcePanelSet(B), {}, {}};
   while (static_cast<int>(c.set.size()) < n) {
     const Point3 o{-3 - 2 * U(rng), 1.2 * U(rng) / B * 3, 1.2 * U(rng) / B * 3};
     Point3 a{o.x + 0.3 * U(rng), o.y + 0.3 * U(rng), o.z + 0.3 * U(rng)};

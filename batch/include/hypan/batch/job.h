@@ -43,7 +43,8 @@ struct MethodSpec {
 };
 
 struct OutputSpec {
-  std::string cp_vtp;  // panel Cp of every case as a .vtp file ("" = none); --cp overrides
+  std::string cp_vtp;   // panel Cp of every case as a .vtp file ("" = none); --cp overrides
+  bool store_cp = true;  // --out: keep every case's panel Cp in /cp (large sweeps may not want it)
 };
 
 struct Job {
