@@ -126,6 +126,8 @@ int RunJob(const RunArgs& a) {
     if (a.quiet) spdlog::set_level(spdlog::level::warn);
     RunResult r;
     if (!a.out.empty()) {
+      if (!a.cp.empty() || !job.output.cp_vtp.empty())
+        spdlog::warn("--cp / [output] cp are not written with --out: the pressures are in {}'s /cp", a.out);
       SweepOptions o;
       o.out = a.out;
       o.resume = a.resume;

@@ -129,6 +129,12 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
           }
           engine::BodyLoads l = engine::IntegrateLoads(panels, f.cp, ref, include);
           engine::AddWindAxisLoads(l, a, b);
+          if (!std::isfinite(l.CN + l.CA + l.CY + l.Cm + l.Cn + l.Cl)) {  // never NaN output: say so
+            r.status = "failed";
+            r.message = "non-finite loads (a degenerate or Mach-inclined panel?); please report the job";
+            out.cases.push_back(r);
+            continue;
+          }
           r.CN = l.CN;
           r.CA = l.CA;
           r.CY = l.CY;

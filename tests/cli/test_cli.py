@@ -171,9 +171,12 @@ class Cli(unittest.TestCase):
             self.assertEqual(sorted(c["components"]), ["afterbody", "nose"])
             for key in ["CN", "CA", "Cm"]:
                 self.assertAlmostEqual(sum(v[key] for v in c["components"].values()), c[key], places=12)
-        # At alpha = 0 the nose-up bend lifts the nose: a positive (nose-up) normal force on it.
-        self.assertGreater(cases[1]["CN"], 0)
-        self.assertNotEqual(cases[1]["Ch"], 0)
+        # At alpha = 0 the nose-up bend lifts the nose: an upward force on the nose, ahead of the
+        # hinge, so a nose-up (positive) hinge moment, and a nose-down moment about the apex.
+        nose = cases[1]["components"]["nose"]
+        self.assertGreater(nose["CN"], 0)
+        self.assertGreater(cases[1]["Ch"], 0)
+        self.assertLess(nose["Cm"], 0)
 
     def test_superinclined_panels_fail_the_case_with_the_mach_line(self):
         name = self.write_job('[body]\nkind = "cone"\nhalf_angle_deg = 10\naxial_panels = 6\n'
