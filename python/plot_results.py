@@ -27,10 +27,16 @@ def derivatives_plot(f, out):
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.6))
     for ax, key, label in zip(axes, ["CN_alpha", "Cm_alpha", "xcp"],
                               [r"$C_{N\alpha}$ [1/rad]", r"$C_{m\alpha}$ [1/rad]", r"$x_{cp}/L_{ref}$"]):
-        for k in np.unique(d["k"][ok]):
-            sel = ok & (d["k"] == k)
-            order = np.argsort(d["mach"][sel])
-            ax.plot(d["mach"][sel][order], d[key][sel][order], "o-", ms=3, label=f"k = {k:g}")
+        # One curve per k and per body of a [body] sweep (columns body_<key>).
+        body_cols = [n for n in d.dtype.names if n.startswith("body_")]
+        curves = {}
+        for i in np.flatnonzero(ok):
+            tag = (d["k"][i],) + tuple(d[c][i] for c in body_cols)
+            curves.setdefault(tag, []).append(i)
+        for tag, rows in curves.items():
+            rows = np.array(rows)[np.argsort(d["mach"][rows])]
+            label = ", ".join([f"k = {tag[0]:g}"] + [f"{c[5:]} = {v:g}" for c, v in zip(body_cols, tag[1:])])
+            ax.plot(d["mach"][rows], d[key][rows], "o-", ms=3, label=label)
         ax.set_xlabel("Mach number")
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)

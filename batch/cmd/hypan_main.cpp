@@ -25,6 +25,7 @@
 #include "hypan/batch/mpi_team.h"
 #include "hypan/batch/sweep.h"
 #include "hypan/batch/job.h"
+#include "hypan/batch/job_runner.h"
 #include "hypan/batch/mesh_output.h"
 #include "hypan/batch/panel_cases.h"
 #include "hypan/batch/report.h"
@@ -156,14 +157,15 @@ int RunJob(const RunArgs& a) {
         return kExitInterrupted;
       }
       if (s.wrote_file) spdlog::info("wrote {} cases to {}", r.cases.size(), a.out);
-    } else if (IsConeModel(job.method.model)) {
-      if (!a.cp.empty()) spdlog::warn("--cp: the cone models have no panels; no file written");
-      r = RunConeJob(job);
     } else {
       PanelRunOptions o;
-      o.cp_vtp = a.cp.empty() ? job.output.cp_vtp : a.cp;
+      if (IsConeModel(job.method.model)) {
+        if (!a.cp.empty()) spdlog::warn("--cp: the cone models have no panels; no file written");
+      } else {
+        o.cp_vtp = a.cp.empty() ? job.output.cp_vtp : a.cp;
+      }
       o.log = [](const std::string& line) { spdlog::info("{}", line); };
-      r = RunPanelJob(job, o);
+      r = RunJobCases(job, o);
     }
     if (a.json)
       std::cout << RunResultJson(r).dump(2) << "\n";

@@ -1,5 +1,7 @@
 #include "hypan/batch/hdf5_results.h"
 
+#include "hypan/batch/job.h"
+
 #include <hdf5.h>
 
 #include <algorithm>
@@ -8,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -39,18 +42,35 @@ void Check(herr_t status, const std::string& what) {
 }
 
 // Fixed-size rows, layout shared by the file and memory types (names are the contract).
+constexpr std::size_t kBodyKeys = 9;  // SweepableBodyKeys()
+
 struct CaseRow {
   double mach, alpha_deg, beta_deg, k;
   char status[8];
   char message[kMessageChars];
   double CN, CA, CY, CL, CD, Cm, Cn, Cl, xcp, Ch;
+  double body[kBodyKeys];  // swept [body] parameters, as columns body_<key>
+  double reference_area, reference_length;
 };
 struct DerivativeRowH5 {
   double mach, k;
   char status[8];
   char message[kMessageChars];
   double CN_alpha, Cm_alpha, xcp;
+  double body[kBodyKeys];
 };
+
+std::size_t BodyIndex(const std::string& key) {
+  const auto& keys = SweepableBodyKeys();
+  return static_cast<std::size_t>(std::find(keys.begin(), keys.end(), key) - keys.begin());
+}
+
+// The body columns of a file type: every sweepable key when reading, the swept ones when writing.
+template <class Row>
+void InsertBodyColumns(hid_t t, const std::vector<std::string>& keys) {
+  for (const auto& k : keys)
+    H5Tinsert(t, ("body_" + k).c_str(), HOFFSET(Row, body) + BodyIndex(k) * sizeof(double), H5T_NATIVE_DOUBLE);
+}
 
 hid_t FixedString(std::size_t n) {
   const hid_t t = H5Tcopy(H5T_C_S1);
@@ -59,7 +79,7 @@ hid_t FixedString(std::size_t n) {
   return t;
 }
 
-hid_t CaseType(bool with_hinge) {
+hid_t CaseType(bool with_hinge, const std::vector<std::string>& body_keys) {
   const hid_t t = H5Tcreate(H5T_COMPOUND, sizeof(CaseRow));
   const Id s8(FixedString(8), H5Tclose, "string type"), sm(FixedString(kMessageChars), H5Tclose, "string type");
 #define HYPAN_F(name) H5Tinsert(t, #name, HOFFSET(CaseRow, name), H5T_NATIVE_DOUBLE)
@@ -68,11 +88,15 @@ hid_t CaseType(bool with_hinge) {
   H5Tinsert(t, "message", HOFFSET(CaseRow, message), sm);
   HYPAN_F(CN), HYPAN_F(CA), HYPAN_F(CY), HYPAN_F(CL), HYPAN_F(CD), HYPAN_F(Cm), HYPAN_F(Cn), HYPAN_F(Cl), HYPAN_F(xcp);
   if (with_hinge) HYPAN_F(Ch);
+  if (!body_keys.empty()) {
+    InsertBodyColumns<CaseRow>(t, body_keys);
+    HYPAN_F(reference_area), HYPAN_F(reference_length);
+  }
 #undef HYPAN_F
   return t;
 }
 
-hid_t DerivativeType() {
+hid_t DerivativeType(const std::vector<std::string>& body_keys) {
   const hid_t t = H5Tcreate(H5T_COMPOUND, sizeof(DerivativeRowH5));
   const Id s8(FixedString(8), H5Tclose, "string type"), sm(FixedString(kMessageChars), H5Tclose, "string type");
 #define HYPAN_F(name) H5Tinsert(t, #name, HOFFSET(DerivativeRowH5, name), H5T_NATIVE_DOUBLE)
@@ -80,8 +104,22 @@ hid_t DerivativeType() {
   H5Tinsert(t, "status", HOFFSET(DerivativeRowH5, status), s8);
   H5Tinsert(t, "message", HOFFSET(DerivativeRowH5, message), sm);
   HYPAN_F(CN_alpha), HYPAN_F(Cm_alpha), HYPAN_F(xcp);
+  InsertBodyColumns<DerivativeRowH5>(t, body_keys);
 #undef HYPAN_F
   return t;
+}
+
+template <class Row>
+void PutBody(Row& r, const std::vector<std::pair<std::string, double>>& body) {
+  for (const auto& [k, v] : body) r.body[BodyIndex(k)] = v;
+}
+// The body columns the file has, in SweepableBodyKeys order.
+std::vector<std::string> PresentBodyKeys(hid_t set);
+template <class Row>
+std::vector<std::pair<std::string, double>> GetBody(const Row& r, const std::vector<std::string>& keys) {
+  std::vector<std::pair<std::string, double>> out;
+  for (const auto& k : keys) out.emplace_back(k, r.body[BodyIndex(k)]);
+  return out;
 }
 
 template <std::size_t N>
@@ -102,9 +140,11 @@ CaseRow ToRow(const CaseResult& c) {
   r.CN = c.CN, r.CA = c.CA, r.CY = c.CY, r.CL = c.CL, r.CD = c.CD, r.Cm = c.Cm, r.Cn = c.Cn, r.Cl = c.Cl;
   r.xcp = c.xcp;
   r.Ch = c.Ch.value_or(0.0);
+  PutBody(r, c.body);
+  r.reference_area = c.reference_area, r.reference_length = c.reference_length;
   return r;
 }
-CaseResult FromRow(const CaseRow& r, bool has_hinge) {
+CaseResult FromRow(const CaseRow& r, bool has_hinge, const std::vector<std::string>& body_keys) {
   CaseResult c;
   c.mach = r.mach, c.alpha_deg = r.alpha_deg, c.beta_deg = r.beta_deg, c.k = r.k;
   c.status = Get(r.status);
@@ -112,6 +152,8 @@ CaseResult FromRow(const CaseRow& r, bool has_hinge) {
   c.CN = r.CN, c.CA = r.CA, c.CY = r.CY, c.CL = r.CL, c.CD = r.CD, c.Cm = r.Cm, c.Cn = r.Cn, c.Cl = r.Cl;
   c.xcp = r.xcp;
   if (has_hinge) c.Ch = r.Ch;
+  c.body = GetBody(r, body_keys);
+  if (!body_keys.empty()) c.reference_area = r.reference_area, c.reference_length = r.reference_length;
   return c;
 }
 DerivativeRowH5 ToRow(const DerivativeRow& d) {
@@ -120,14 +162,16 @@ DerivativeRowH5 ToRow(const DerivativeRow& d) {
   Put(r.status, d.status);
   Put(r.message, d.message);
   r.CN_alpha = d.CN_alpha, r.Cm_alpha = d.Cm_alpha, r.xcp = d.xcp;
+  PutBody(r, d.body);
   return r;
 }
-DerivativeRow FromRow(const DerivativeRowH5& r) {
+DerivativeRow FromRow(const DerivativeRowH5& r, const std::vector<std::string>& body_keys) {
   DerivativeRow d;
   d.mach = r.mach, d.k = r.k;
   d.status = Get(r.status);
   d.message = Get(r.message);
   d.CN_alpha = r.CN_alpha, d.Cm_alpha = r.Cm_alpha, d.xcp = r.xcp;
+  d.body = GetBody(r, body_keys);
   return d;
 }
 
@@ -179,6 +223,22 @@ bool HasMember(hid_t set, const char* member) {
   return H5Tget_member_index(type, member) >= 0;
 }
 
+std::vector<std::string> PresentBodyKeys(hid_t set) {
+  std::vector<std::string> keys;
+  for (const auto& k : SweepableBodyKeys())
+    if (HasMember(set, ("body_" + k).c_str())) keys.push_back(k);
+  return keys;
+}
+
+std::vector<std::string> BodyKeysOf(const GroupResult& g) {
+  std::vector<std::string> keys;
+  if (!g.cases.empty())
+    for (const auto& [k, _] : g.cases.front().body) keys.push_back(k);
+  else if (!g.derivatives.empty())
+    for (const auto& [k, _] : g.derivatives.front().body) keys.push_back(k);
+  return keys;
+}
+
 // Writes through `fill` into a temporary file next to `path`, then renames it into place.
 template <class F>
 void WriteAtomically(const std::string& path, F fill) {
@@ -201,7 +261,8 @@ void WriteGroupTables(hid_t where, const GroupResult& g, bool has_hinge) {
   for (const auto& c : g.cases) cases.push_back(ToRow(c));
   std::vector<DerivativeRowH5> derivs;
   for (const auto& d : g.derivatives) derivs.push_back(ToRow(d));
-  const Id ct(CaseType(has_hinge), H5Tclose, "case type"), dt(DerivativeType(), H5Tclose, "derivative type");
+  const std::vector<std::string> keys = BodyKeysOf(g);
+  const Id ct(CaseType(has_hinge, keys), H5Tclose, "case type"), dt(DerivativeType(keys), H5Tclose, "derivative type");
   WriteTable(where, "cases", ct, cases.data(), cases.size());
   WriteTable(where, "derivatives", dt, derivs.data(), derivs.size());
 }
@@ -228,13 +289,16 @@ GroupResult ReadGroupPart(const std::string& path) {
   const Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open " + path);
   GroupResult g;
   bool hinge = false;
+  std::vector<std::string> keys;
   {
     const Id set(H5Dopen2(file, "cases", H5P_DEFAULT), H5Dclose, "open cases");
     hinge = HasMember(set, "Ch");
+    keys = PresentBodyKeys(set);
   }
-  const Id ct(CaseType(true), H5Tclose, "case type"), dt(DerivativeType(), H5Tclose, "derivative type");
-  for (const auto& r : ReadTable<CaseRow>(file, "cases", ct)) g.cases.push_back(FromRow(r, hinge));
-  for (const auto& r : ReadTable<DerivativeRowH5>(file, "derivatives", dt)) g.derivatives.push_back(FromRow(r));
+  const Id ct(CaseType(true, SweepableBodyKeys()), H5Tclose, "case type"),
+      dt(DerivativeType(SweepableBodyKeys()), H5Tclose, "derivative type");
+  for (const auto& r : ReadTable<CaseRow>(file, "cases", ct)) g.cases.push_back(FromRow(r, hinge, keys));
+  for (const auto& r : ReadTable<DerivativeRowH5>(file, "derivatives", dt)) g.derivatives.push_back(FromRow(r, keys));
   if (H5Lexists(file, "cp", H5P_DEFAULT) > 0) {
     const Id set(H5Dopen2(file, "cp", H5P_DEFAULT), H5Dclose, "open cp");
     const Id space(H5Dget_space(set), H5Sclose, "dataspace");
@@ -272,12 +336,21 @@ void WriteResultsFile(const std::string& path, const ResultsFile& r) {
           NumberAttribute(set, "mach", g.derivatives.front().mach);
           NumberAttribute(set, "k", g.derivatives.front().k);
         }
+        if (i < r.group_body.size()) NumberAttribute(set, "body", static_cast<double>(r.group_body[i]));
       }
       first += g.cases.size();
     }
     const Id geo(H5Gcreate2(file, "geometry", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "group geometry");
-    if (r.mesh) {
-      const engine::SurfaceMesh& m = *r.mesh;
+    for (std::size_t b = 0; b < r.meshes.size(); ++b) {
+      // One body: /geometry itself; a body sweep: /geometry/body_NNNN with the swept values.
+      std::optional<Id> sub;
+      hid_t where = geo;
+      if (r.meshes.size() > 1) {
+        const std::string name = fmt::format("body_{:04d}", b);
+        sub.emplace(H5Gcreate2(geo, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "group " + name);
+        where = *sub;
+      }
+      const engine::SurfaceMesh& m = *r.meshes[b].mesh;
       std::vector<double> v, nrm, area;
       std::vector<int> tri;
       for (const auto& p : m.vertices) v.insert(v.end(), {p.x(), p.y(), p.z()});
@@ -287,15 +360,16 @@ void WriteResultsFile(const std::string& path, const ResultsFile& r) {
         nrm.insert(nrm.end(), {n.x(), n.y(), n.z()});
         area.push_back(engine::TriangleArea(m.vertices[t[0]], m.vertices[t[1]], m.vertices[t[2]]));
       }
-      WriteMatrix(geo, "vertices", H5T_NATIVE_DOUBLE, v.data(), m.vertices.size(), 3);
-      WriteMatrix(geo, "panels", H5T_NATIVE_INT, tri.data(), m.triangles.size(), 3);
-      WriteMatrix(geo, "normals", H5T_NATIVE_DOUBLE, nrm.data(), m.triangles.size(), 3);
-      WriteMatrix(geo, "areas", H5T_NATIVE_DOUBLE, area.data(), m.triangles.size(), 1);
-      WriteMatrix(geo, "components", H5T_NATIVE_INT, m.component.data(), m.component.size(), 1);
+      WriteMatrix(where, "vertices", H5T_NATIVE_DOUBLE, v.data(), m.vertices.size(), 3);
+      WriteMatrix(where, "panels", H5T_NATIVE_INT, tri.data(), m.triangles.size(), 3);
+      WriteMatrix(where, "normals", H5T_NATIVE_DOUBLE, nrm.data(), m.triangles.size(), 3);
+      WriteMatrix(where, "areas", H5T_NATIVE_DOUBLE, area.data(), m.triangles.size(), 1);
+      WriteMatrix(where, "components", H5T_NATIVE_INT, m.component.data(), m.component.size(), 1);
       std::string names;
       for (const auto& c : m.component_names) names += (names.empty() ? "" : ",") + c;
-      StringAttribute(geo, "component_names", names);
-      NumberAttribute(geo, "mirror_y", m.mirror_y ? 1.0 : 0.0);
+      StringAttribute(where, "component_names", names);
+      NumberAttribute(where, "mirror_y", m.mirror_y ? 1.0 : 0.0);
+      for (const auto& [k, x] : r.meshes[b].body) NumberAttribute(where, "body_" + k, x);
     }
     const Id meta(H5Gcreate2(file, "meta", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "group meta");
     for (const auto& [k, v] : r.meta) StringAttribute(meta, k, v);
@@ -309,13 +383,16 @@ ResultsSummary ReadResultsSummary(const std::string& path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open " + path + " (not an HDF5 file?)");
   ResultsSummary s;
+  std::vector<std::string> keys;
   {
     const Id set(H5Dopen2(file, "cases", H5P_DEFAULT), H5Dclose, path + ": no /cases table");
     s.has_hinge = HasMember(set, "Ch");
+    keys = PresentBodyKeys(set);
   }
-  const Id ct(CaseType(true), H5Tclose, "case type"), dt(DerivativeType(), H5Tclose, "derivative type");
-  for (const auto& r : ReadTable<CaseRow>(file, "cases", ct)) s.cases.push_back(FromRow(r, s.has_hinge));
-  for (const auto& r : ReadTable<DerivativeRowH5>(file, "derivatives", dt)) s.derivatives.push_back(FromRow(r));
+  const Id ct(CaseType(true, SweepableBodyKeys()), H5Tclose, "case type"),
+      dt(DerivativeType(SweepableBodyKeys()), H5Tclose, "derivative type");
+  for (const auto& r : ReadTable<CaseRow>(file, "cases", ct)) s.cases.push_back(FromRow(r, s.has_hinge, keys));
+  for (const auto& r : ReadTable<DerivativeRowH5>(file, "derivatives", dt)) s.derivatives.push_back(FromRow(r, keys));
   if (H5Lexists(file, "cp", H5P_DEFAULT) > 0) {
     const Id cp(H5Gopen2(file, "cp", H5P_DEFAULT), H5Gclose, "open cp");
     H5G_info_t info;

@@ -195,7 +195,20 @@ void ParseMeshKeys(const Reader& r, const toml::table& body, engine::BodySpec& s
   }
 }
 
-void ParseBody(const Reader& r, const toml::table& body, engine::BodySpec& spec) {
+double& BodyField(engine::BodySpec& s, const std::string& key) {
+  if (key == "half_angle_deg") return s.half_angle_deg;
+  if (key == "length") return s.length;
+  if (key == "nose_radius_ratio") return s.nose_radius_ratio;
+  if (key == "nose_length") return s.nose_length;
+  if (key == "diameter") return s.diameter;
+  if (key == "cylinder_length") return s.cylinder_length;
+  if (key == "nose_deflection_deg") return s.nose_deflection_deg;
+  if (key == "hinge_x") return s.hinge_x;
+  if (key == "nose_radius") return s.nose_radius;
+  throw std::logic_error("not a sweepable body key: " + key);
+}
+
+void ParseBody(const Reader& r, const toml::table& body, engine::BodySpec& spec, std::vector<BodySweepAxis>& axes) {
   if (const auto* n = body.get("kind")) {
     const auto kind = n->value<std::string>();
     if (!kind) r.Fail(n->source(), "'kind' must be a string");
@@ -213,8 +226,17 @@ void ParseBody(const Reader& r, const toml::table& body, engine::BodySpec& spec)
     if (k != "kind" && std::find(allowed.begin(), allowed.end(), k) == allowed.end())
       r.Fail(key.source(), fmt::format("'{}' does not apply to kind \"{}\"", k, spec.kind));
   }
+  // A scalar, or (sweepable keys) a list or range: the first value now, the rest as an axis.
   auto number = [&](const char* key, double& dst) {
-    if (const auto* n = body.get(key)) dst = r.Number(*n, key);
+    const auto* n = body.get(key);
+    if (!n) return;
+    if (n->is_array() || n->is_table()) {
+      const std::vector<double> values = r.Sweep(*n, key);
+      dst = values.front();
+      axes.push_back({key, values});
+    } else {
+      dst = r.Number(*n, key);
+    }
   };
   auto integer = [&](const char* key, int& dst) {
     if (const auto* n = body.get(key)) {
@@ -244,26 +266,60 @@ void ParseBody(const Reader& r, const toml::table& body, engine::BodySpec& spec)
     if (!v || (*v != "full" && *v != "half")) r.Fail(n->source(), "'symmetry' must be \"full\" or \"half\" (y >= 0)");
     spec.half_body = *v == "half";
   }
-  if (spec.kind == "bent-nose" && std::abs(spec.nose_deflection_deg) >= 45)
-    r.Fail(body.get("nose_deflection_deg")->source(), "'nose_deflection_deg' must lie in (-45, 45)");
   if (spec.kind == "mesh") {
+    if (!axes.empty()) r.Fail(body.get(axes.front().key)->source(), "an imported mesh has no parameters to sweep");
     ParseMeshKeys(r, body, spec);
     return;
   }
-  // The engine validates the geometry; map its complaint back to the key's line.
-  try {
-    engine::BodyProfile(spec);
-    if (spec.kind == "bent-nose" && spec.hinge_x >= 0 &&
-        !(spec.hinge_x > 0 && spec.hinge_x < engine::BodyLength(spec)))
-      throw engine::InputError("hinge_x", "hinge_x must lie strictly inside the body");
-  } catch (const engine::InputError& e) {
-    const auto* n = body.get(e.field());
-    r.Fail(n ? n->source() : body.source(),
-           n ? std::string(e.what()) : fmt::format("[body] kind = \"{}\" needs '{}' ({})", spec.kind, e.field(), e.what()));
+  // The engine validates the geometry — every body of a sweep; its complaint goes back to the
+  // key's line.
+  auto validate = [&](const engine::BodySpec& one, const std::string& variant) {
+    if (one.kind == "bent-nose" && std::abs(one.nose_deflection_deg) >= 45)
+      r.Fail(body.get("nose_deflection_deg")->source(), "'nose_deflection_deg' must lie in (-45, 45)" + variant);
+    try {
+      engine::BodyProfile(one);
+      if (one.kind == "bent-nose" && one.hinge_x >= 0 && !(one.hinge_x > 0 && one.hinge_x < engine::BodyLength(one)))
+        throw engine::InputError("hinge_x", "hinge_x must lie strictly inside the body");
+    } catch (const engine::InputError& e) {
+      const auto* n = body.get(e.field());
+      r.Fail(n ? n->source() : body.source(),
+             n ? std::string(e.what()) + variant
+               : fmt::format("[body] kind = \"{}\" needs '{}' ({})", one.kind, e.field(), e.what()));
+    }
+  };
+  Job probe;
+  probe.body = spec;
+  probe.body_sweep = axes;
+  for (const BodyVariant& v : BodyVariants(probe)) {
+    std::string where;
+    for (const auto& [k, x] : v.values) where += fmt::format("{} {} = {}", where.empty() ? " (for" : ",", k, x);
+    validate(v.spec, where.empty() ? "" : where + ")");
   }
 }
 
 }  // namespace
+
+const std::vector<std::string>& SweepableBodyKeys() {
+  static const std::vector<std::string> keys{"half_angle_deg", "length", "nose_radius_ratio", "nose_length", "diameter",
+                                             "cylinder_length", "nose_deflection_deg", "hinge_x", "nose_radius"};
+  return keys;
+}
+
+std::vector<BodyVariant> BodyVariants(const Job& job) {
+  std::vector<BodyVariant> out{{job.body, {}}};
+  for (const BodySweepAxis& axis : job.body_sweep) {
+    std::vector<BodyVariant> next;
+    for (const BodyVariant& v : out)
+      for (double x : axis.values) {
+        BodyVariant w = v;
+        BodyField(w.spec, axis.key) = x;
+        w.values.emplace_back(axis.key, x);
+        next.push_back(std::move(w));
+      }
+    out = std::move(next);
+  }
+  return out;
+}
 
 const std::vector<std::string>& KnownModels() {
   static const std::vector<std::string> models{"linear", "cone-exact", "cone-linear"};
@@ -292,7 +348,7 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
 
   const toml::table* body = root["body"].as_table();
   if (!body) throw JobError(fmt::format("{}: missing table [body]", source_name));
-  ParseBody(r, *body, job.body);
+  ParseBody(r, *body, job.body, job.body_sweep);
 
   const toml::table* flow = root["flow"].as_table();
   if (!flow && purpose == JobPurpose::kGeometry) return job;

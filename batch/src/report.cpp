@@ -8,6 +8,18 @@
 namespace hypan::batch {
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
+
+nlohmann::json BodyJson(const std::vector<std::pair<std::string, double>>& body) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [k, v] : body) j[k] = v;
+  return j;
+}
+
+std::string BodyLine(const std::vector<std::pair<std::string, double>>& body) {
+  std::string s;
+  for (const auto& [k, v] : body) s += fmt::format("{}{} = {}", s.empty() ? "" : ", ", k, v);
+  return s;
+}
 }
 
 nlohmann::json ConeReportJson(const engine::ConeReport& r) {
@@ -98,6 +110,10 @@ nlohmann::json RunResultJson(const RunResult& r) {
                        {"CA", c.CA}, {"CY", c.CY}, {"CL", c.CL}, {"CD", c.CD}, {"Cm", c.Cm},
                        {"Cn", c.Cn}, {"Cl", c.Cl}, {"xcp", c.xcp}};
     if (c.Ch) row["Ch"] = *c.Ch;
+    if (!c.body.empty()) {
+      row["body"] = BodyJson(c.body);
+      row["reference"] = {{"area", c.reference_area}, {"length", c.reference_length}};
+    }
     if (!c.components.empty()) {
       nlohmann::json comps = nlohmann::json::object();
       for (const auto& k : c.components)
@@ -106,9 +122,12 @@ nlohmann::json RunResultJson(const RunResult& r) {
     }
     cases.push_back(row);
   }
-  for (const auto& d : r.derivatives)
-    derivs.push_back({{"mach", d.mach}, {"k", d.k}, {"status", d.status}, {"message", d.message},
-                      {"CN_alpha", d.CN_alpha}, {"Cm_alpha", d.Cm_alpha}, {"xcp", d.xcp}});
+  for (const auto& d : r.derivatives) {
+    nlohmann::json row{{"mach", d.mach}, {"k", d.k}, {"status", d.status}, {"message", d.message},
+                       {"CN_alpha", d.CN_alpha}, {"Cm_alpha", d.Cm_alpha}, {"xcp", d.xcp}};
+    if (!d.body.empty()) row["body"] = BodyJson(d.body);
+    derivs.push_back(row);
+  }
   return {{"cases", cases},
           {"derivatives", derivs},
           {"reference", {{"area", r.reference_area}, {"length", r.reference_length}}}};
@@ -126,7 +145,13 @@ std::string RunResultTable(const Job& job, const RunResult& r) {
   out += fmt::format("{:>7} {:>7} {:>7} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>7}{}  {}\n", "mach",
                      "alpha", "beta", "CN", "CA", "CY", "CL", "CD", "Cm", "xcp",
                      hinge ? fmt::format(" {:>9}", "Ch") : "", "status");
+  const std::vector<std::pair<std::string, double>>* current_body = nullptr;
   for (const auto& c : r.cases) {
+    if (!c.body.empty() && (!current_body || *current_body != c.body)) {
+      current_body = &c.body;
+      out += fmt::format("  body: {} (S_ref = {:.6g}, L_ref = {:.6g})\n", BodyLine(c.body), c.reference_area,
+                         c.reference_length);
+    }
     if (c.status != "ok") {
       out += fmt::format("{:>7.3f} {:>7.2f} {:>7.2f}  {}: {}\n", c.mach, c.alpha_deg, c.beta_deg,
                          c.status, c.message);
@@ -141,6 +166,7 @@ std::string RunResultTable(const Job& job, const RunResult& r) {
   out += "\nderivatives (per radian, about the moment centre)\n";
   out += fmt::format("{:>7} {:>10} {:>10} {:>8}\n", "mach", "CN_alpha", "Cm_alpha", "xcp");
   for (const auto& d : r.derivatives) {
+    if (!d.body.empty()) out += fmt::format("  [{}]", BodyLine(d.body));
     if (d.status != "ok")
       out += fmt::format("{:>7.3f}  {}: {}\n", d.mach, d.status, d.message);
     else

@@ -13,6 +13,7 @@
 
 #include "hypan/batch/cone_cases.h"
 #include "hypan/batch/hdf5_results.h"
+#include "hypan/batch/job_runner.h"
 #include "hypan/batch/panel_cases.h"
 #include "hypan/engine/bodies.h"
 #include "hypan/version.h"
@@ -46,11 +47,13 @@ void WriteText(const fs::path& p, const std::string& text) {
 }
 
 struct Group {
+  std::size_t body;
   double mach, k;
 };
 
-GroupResult RunGroup(const Job& job, const Group& g, const std::function<void(const std::string&)>& log) {
-  Job one = job;
+GroupResult RunGroup(const Job& job, const BodyVariant& body, const Group& g,
+                     const std::function<void(const std::string&)>& log) {
+  Job one = JobForBody(job, body);
   one.flow.mach = {g.mach};
   one.flow.k = {g.k};
   RunResult r;
@@ -62,6 +65,7 @@ GroupResult RunGroup(const Job& job, const Group& g, const std::function<void(co
     o.log = log;
     r = RunPanelJob(one, o);
   }
+  TagBody(r, body);
   GroupResult out{std::move(r.cases), std::move(r.derivatives), {}};
   for (auto& f : r.cp_fields) out.cp.push_back(std::move(f.cp));
   return out;
@@ -82,9 +86,11 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
   auto claim = [&] { return team.claim ? team.claim() : local_claims++; };
   if (opt.shards < 1 || opt.shard < 0 || opt.shard >= opt.shards)
     throw JobError(fmt::format("--shard {}/{}: need 0 <= i < n", opt.shard, opt.shards));
+  const std::vector<BodyVariant> bodies = BodyVariants(job);
   std::vector<Group> groups;
-  for (double m : job.flow.mach)
-    for (double k : job.flow.k) groups.push_back({m, k});
+  for (std::size_t b = 0; b < bodies.size(); ++b)
+    for (double m : job.flow.mach)
+      for (double k : job.flow.k) groups.push_back({b, m, k});
   const std::size_t per_group = job.flow.alpha_deg.size() * job.flow.beta_deg.size();
   auto mine = [&](std::size_t g) { return static_cast<int>(g % static_cast<std::size_t>(opt.shards)) == opt.shard; };
   auto part_of = [&](std::size_t g) { return PartsFolder(opt.out) + fmt::format("/group_{:04d}.h5", g); };
@@ -109,8 +115,9 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
   barrier();
 
   // Geometry and hinge for the merged file (panel models).
-  std::optional<engine::BodySurface> surface;
-  if (!IsConeModel(job.method.model)) surface = engine::MakeBodySurface(job.body);
+  std::vector<engine::BodySurface> surfaces;
+  if (!IsConeModel(job.method.model))
+    for (const auto& b : bodies) surfaces.push_back(engine::MakeBodySurface(b.spec));
   const bool has_hinge = !IsConeModel(job.method.model) && job.body.kind == "bent-nose";
 
   SweepOutcome outcome;
@@ -137,7 +144,7 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
     const long long c = claim();
     if (c < 0 || static_cast<std::size_t>(c) >= pending.size()) break;
     const std::size_t i = pending[static_cast<std::size_t>(c)];
-    done[i] = RunGroup(job, groups[i], opt.log);
+    done[i] = RunGroup(job, bodies[groups[i].body], groups[i], opt.log);
     WriteGroupPart(part_of(i), done[i], has_hinge);
     have[i] = true;
     ++outcome.groups_run;
@@ -186,6 +193,7 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
   for (std::size_t i = 0; i < groups.size(); ++i) {
     if (!have[i]) continue;
     file.groups.push_back(done[i]);
+    file.group_body.push_back(groups[i].body);
     auto& r = outcome.result;
     r.cases.insert(r.cases.end(), done[i].cases.begin(), done[i].cases.end());
     r.derivatives.insert(r.derivatives.end(), done[i].derivatives.begin(), done[i].derivatives.end());
@@ -205,7 +213,7 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
     outcome.result.reference_area = ref.area;
     outcome.result.reference_length = ref.length;
   }
-  file.mesh = surface ? &surface->mesh : nullptr;
+  for (std::size_t b = 0; b < surfaces.size(); ++b) file.meshes.push_back({&surfaces[b].mesh, bodies[b].values});
   file.has_hinge = has_hinge;
   file.reference_area = outcome.result.reference_area;
   file.reference_length = outcome.result.reference_length;

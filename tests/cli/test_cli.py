@@ -284,6 +284,35 @@ class Cli(unittest.TestCase):
                         self.assertTrue((a["cp"][g][...] == b["cp"][g][...]).all())
 
 
+    def test_body_parameter_sweep_in_json_and_hdf5(self):
+        import h5py
+        import pandas as pd
+        name = self.write_job('[body]\nkind = "ogive-cylinder"\nnose_length = 3\ndiameter = 1\n'
+                              'cylinder_length = [2, 4]\naxial_panels = 20\ncircumferential_panels = 12\n'
+                              '[flow]\nmach = [1.8, 2.2]\nalpha_deg = [0, 2]\n')
+        p = run("run", name, "--json")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        j = json.loads(p.stdout)
+        self.assertEqual(len(j["cases"]), 8)
+        self.assertEqual([c["body"]["cylinder_length"] for c in j["cases"]], [2] * 4 + [4] * 4)
+        self.assertEqual([c["reference"]["length"] for c in j["cases"]], [5] * 4 + [7] * 4)  # "body" per body
+        self.assertEqual(len(j["derivatives"]), 4)
+        with tempfile.TemporaryDirectory() as d:
+            out = Path(d) / "s.h5"
+            self.assertEqual(run("run", name, "--out", str(out), "--quiet").returncode, 0)
+            with h5py.File(out) as f:
+                self.assertEqual(list(f["cases"]["body_cylinder_length"]), [2] * 4 + [4] * 4)
+                self.assertEqual([f["cp"][g].attrs["body"] for g in sorted(f["cp"])], [0, 0, 1, 1])
+                self.assertEqual(f["geometry/body_0001"].attrs["body_cylinder_length"], 4)
+                for row, c in zip(f["cases"][...], j["cases"]):
+                    self.assertEqual(row["CN"], c["CN"])
+            df = pd.read_hdf(out, "derivatives")
+            self.assertEqual(list(df["body_cylinder_length"]), [2, 2, 4, 4])
+            plot = subprocess.run([sys.executable, str(SOURCE / "python" / "plot_results.py"), str(out), "--out", d],
+                                  capture_output=True, text=True, timeout=120)
+            self.assertEqual(plot.returncode, 0, plot.stderr)
+        self.assertEqual(run("run", name, "--cp", "x.vtp").returncode, 2)  # one mesh per .vtp
+
     def test_two_mpi_ranks_and_two_shards_equal_one_process(self):
         import h5py
         import os

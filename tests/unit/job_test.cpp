@@ -124,6 +124,23 @@ TEST(Job, NonFiniteValuesAreRejectedAtTheirLine) {
                 .find("job.toml:6:"), std::string::npos);
 }
 
+TEST(Job, BodySweepGivesEveryCombination) {
+  const Job j = ParseJobText("[body]\nkind = \"bent-nose\"\nnose_length = 3\ndiameter = 1\ncylinder_length = [2, 4]\n"
+                             "nose_deflection_deg = {start = 0, stop = 4, count = 3}\n[flow]\nmach = 2\n",
+                             "s.toml");
+  const auto v = BodyVariants(j);
+  ASSERT_EQ(v.size(), 6u);
+  EXPECT_EQ(v[5].spec.cylinder_length, 4);
+  EXPECT_EQ(v[5].spec.nose_deflection_deg, 4);
+  EXPECT_EQ(v[1].values, (std::vector<std::pair<std::string, double>>{{"cylinder_length", 2}, {"nose_deflection_deg", 2}}));
+  EXPECT_EQ(j.body.cylinder_length, 2);  // the first body
+  // Every body is validated, and the error names the key's line and the failing value.
+  const std::string e = ErrorOf("[body]\nkind = \"ogive-cylinder\"\nnose_length = 3\ndiameter = 1\n"
+                                "cylinder_length = [2, -4]\n[flow]\nmach = 2\n");
+  EXPECT_NE(e.find("job.toml:5:"), std::string::npos) << e;
+  EXPECT_NE(e.find("cylinder_length = -4"), std::string::npos) << e;
+}
+
 TEST(Job, MissingFileIsAJobError) { EXPECT_THROW(ParseJobFile("/nonexistent/job.toml"), JobError); }
 
 }  // namespace

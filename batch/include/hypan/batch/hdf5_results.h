@@ -27,9 +27,15 @@ inline constexpr std::size_t kMessageChars = 512;
 void WriteGroupPart(const std::string& path, const GroupResult& g, bool has_hinge);
 GroupResult ReadGroupPart(const std::string& path);
 
+struct BodyGeometry {
+  const engine::SurfaceMesh* mesh = nullptr;
+  std::vector<std::pair<std::string, double>> body;  // swept values (empty without a sweep)
+};
+
 struct ResultsFile {
-  std::vector<GroupResult> groups;            // in group order
-  const engine::SurfaceMesh* mesh = nullptr;  // /geometry, panel models only
+  std::vector<GroupResult> groups;   // in group order
+  std::vector<std::size_t> group_body;  // per group: its index in `meshes` (a body sweep)
+  std::vector<BodyGeometry> meshes;  // /geometry (one body) or /geometry/body_NNNN; panel models
   bool has_hinge = false;
   double reference_area = 0, reference_length = 0;
   std::map<std::string, std::string> meta;  // /meta string attributes

@@ -47,10 +47,23 @@ struct OutputSpec {
   bool store_cp = true;  // --out: keep every case's panel Cp in /cp (large sweeps may not want it)
 };
 
+// A [body] parameter given as a sweep (list or range): every value is a body of its own.
+struct BodySweepAxis {
+  std::string key;  // e.g. "cylinder_length"
+  std::vector<double> values;
+};
+
+// One body of a job with swept [body] parameters, and the values that make it.
+struct BodyVariant {
+  engine::BodySpec spec;
+  std::vector<std::pair<std::string, double>> values;  // (key, value) per axis, in axis order
+};
+
 struct Job {
   std::string path;
   std::string text;  // the job file as read, for provenance
-  engine::BodySpec body;
+  engine::BodySpec body;              // the first body (every body when nothing is swept)
+  std::vector<BodySweepAxis> body_sweep;  // swept [body] parameters, in file order
   FlowSpec flow;
   ReferenceSpec reference;
   MethodSpec method;
@@ -64,6 +77,11 @@ enum class JobPurpose { kRun, kGeometry };
 Job ParseJobFile(const std::string& path, JobPurpose purpose = JobPurpose::kRun);
 Job ParseJobText(const std::string& text, const std::string& source_name,
                  JobPurpose purpose = JobPurpose::kRun);
+
+// Every body of the job: the cross product of the swept [body] parameters (one when none).
+std::vector<BodyVariant> BodyVariants(const Job& job);
+// The [body] keys that accept a list or range.
+const std::vector<std::string>& SweepableBodyKeys();
 
 // The models `hypan run` accepts today; the cone models need [body] kind = "cone".
 const std::vector<std::string>& KnownModels();

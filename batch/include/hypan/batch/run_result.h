@@ -3,6 +3,7 @@
 // (mach, k), and optionally the panel pressures of every case.
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hypan::batch {
@@ -22,6 +23,9 @@ struct CaseResult {
     double CN = 0, CA = 0, CY = 0, Cm = 0, Cn = 0, Cl = 0;
   };
   std::vector<ComponentLoads> components;
+  std::vector<std::pair<std::string, double>> body;  // the swept [body] parameters of this case
+  // With a body sweep: this body's S_ref and L_ref ("base" and "body" resolve per body).
+  double reference_area = 0, reference_length = 0;
 };
 
 // Per-radian static derivatives about the moment centre; xcp from the apex over L_ref.
@@ -30,6 +34,7 @@ struct DerivativeRow {
   std::string status = "ok";
   std::string message;
   double CN_alpha = 0, Cm_alpha = 0, xcp = 0;
+  std::vector<std::pair<std::string, double>> body;  // the swept [body] parameters of this row
 };
 
 // Panel pressure coefficients of one case (panel models only), in the mesh's panel order.
@@ -54,6 +59,7 @@ inline CaseResult StartCase(double mach, double alpha_deg, double beta_deg, doub
   r.k = k;
   r.status = d.status;
   if (d.status != "ok") r.message = d.message;
+  r.body = d.body;
   return r;
 }
 

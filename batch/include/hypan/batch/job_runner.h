@@ -1,0 +1,19 @@
+#pragma once
+// Runs every case of a job in one process, whatever the model, for every body of a [body]
+// parameter sweep: rows carry the swept values of their body.
+#include "hypan/batch/job.h"
+#include "hypan/batch/panel_cases.h"
+#include "hypan/batch/run_result.h"
+
+namespace hypan::batch {
+
+// `options.cp_vtp` needs a single body (throws JobError otherwise).
+RunResult RunJobCases(const Job& job, const PanelRunOptions& options = {});
+
+// The job restricted to one body of its sweep (no sweep left).
+Job JobForBody(const Job& job, const BodyVariant& body);
+
+// Tags every row of r with the body's swept values.
+void TagBody(RunResult& r, const BodyVariant& body);
+
+}  // namespace hypan::batch
