@@ -120,9 +120,25 @@ int RunCone(const ConeArgs& a) {
   }
 }
 
+// Runs `body` and maps the errors of bad input — the job file, its body, files it names — to a
+// message and exit code 2.
+template <class F>
+int WithInputErrors(const std::string& job_path, F body) {
+  try {
+    return body();
+  } catch (const hypan::batch::JobError& e) {
+    spdlog::error("{}", e.what());
+  } catch (const hypan::engine::InputError& e) {
+    spdlog::error("{}: [body] {}: {}", job_path, e.field(), e.what());
+  } catch (const std::filesystem::filesystem_error& e) {
+    spdlog::error("{}", e.what());
+  }
+  return kExitInput;
+}
+
 int RunJob(const RunArgs& a) {
   using namespace hypan::batch;
-  try {
+  return WithInputErrors(a.job, [&] {
     const Job job = ParseJobFile(a.job);
     if (a.quiet) spdlog::set_level(spdlog::level::warn);
     RunResult r;
@@ -180,16 +196,7 @@ int RunJob(const RunArgs& a) {
       return kExitCasesFailed;
     }
     return 0;
-  } catch (const JobError& e) {
-    spdlog::error("{}", e.what());
-    return kExitInput;
-  } catch (const hypan::engine::InputError& e) {
-    spdlog::error("{}: [body] {}: {}", a.job, e.field(), e.what());
-    return kExitInput;
-  } catch (const std::filesystem::filesystem_error& e) {
-    spdlog::error("{}", e.what());
-    return kExitInput;
-  }
+  });
 }
 
 int RunInspect(const InspectArgs& a) {
@@ -227,7 +234,7 @@ int RunInspect(const InspectArgs& a) {
 
 int RunMesh(const MeshArgs& a) {
   using namespace hypan::batch;
-  try {
+  return WithInputErrors(a.job, [&] {
     const Job job = ParseJobFile(a.job, JobPurpose::kGeometry);
     const hypan::engine::BodySurface surface = hypan::engine::MakeBodySurface(job.body);
     for (const auto& w : surface.warnings) spdlog::warn("{}", w);
@@ -242,13 +249,7 @@ int RunMesh(const MeshArgs& a) {
     else if (a.summary || a.vtp.empty())
       std::cout << fmt::format("{}: body kind {}\n", job.path, job.body.kind) << MeshSummaryTable(mesh, props);
     return 0;
-  } catch (const JobError& e) {
-    spdlog::error("{}", e.what());
-    return kExitInput;
-  } catch (const hypan::engine::InputError& e) {
-    spdlog::error("{}: [body] {}: {}", a.job, e.field(), e.what());
-    return kExitInput;
-  }
+  });
 }
 
 }  // namespace

@@ -146,11 +146,10 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
           // At zero normal force the centre of pressure is the derivatives' (its limit).
           r.xcp = std::abs(l.CN) > 1e-9 ? ref.moment_center.x() / ref.length - l.Cm / l.CN : d.xcp;
           if (hinged >= 0) r.Ch = engine::HingeMoment(panels, f.cp, hinged, hinge, ref);
-          for (std::size_t c = 0; c < panels.component_names.size(); ++c) {
+          const std::vector<engine::BodyLoads> per = engine::IntegrateComponentLoads(panels, f.cp, ref);
+          for (std::size_t c = 0; c < per.size(); ++c) {
             if (!include[c]) continue;
-            std::vector<bool> only(panels.component_names.size(), false);
-            only[c] = true;
-            const engine::BodyLoads lc = engine::IntegrateLoads(panels, f.cp, ref, only);
+            const engine::BodyLoads& lc = per[c];
             r.components.push_back({panels.component_names[c], lc.CN, lc.CA, lc.CY, lc.Cm, lc.Cn, lc.Cl});
           }
           if (f.vacuum_panels)

@@ -14,6 +14,7 @@
 #include "hypan/batch/cone_cases.h"
 #include "hypan/batch/hdf5_results.h"
 #include "hypan/batch/job_runner.h"
+#include "hypan/batch/mesh_output.h"
 #include "hypan/batch/panel_cases.h"
 #include "hypan/engine/bodies.h"
 #include "hypan/version.h"
@@ -34,16 +35,6 @@ std::string ReadText(const fs::path& p) {
   std::ostringstream ss;
   ss << in.rdbuf();
   return ss.str();
-}
-
-void WriteText(const fs::path& p, const std::string& text) {
-  const fs::path tmp = p.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error(fmt::format("cannot write {}", tmp.string()));
-  }
-  fs::rename(tmp, p);
 }
 
 struct Group {
@@ -110,7 +101,7 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
                                  opt.out, parts.string()));
   } else if (team.rank == 0) {
     fs::create_directories(parts);
-    WriteText(job_copy, job.text);  // atomic: a concurrent slice sees all of it or nothing
+    WriteFileAtomically(job_copy.string(), job.text);  // a concurrent slice sees all of it or nothing
   }
   barrier();
 

@@ -13,10 +13,21 @@ struct ForceMoment {
   Eigen::Vector3d force = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
 };
 
-ForceMoment Sum(const Panels& p, std::span<const double> cp, const Eigen::Vector3d& about,
-                const std::vector<bool>& include, int only_component) {
+// A half body (mirror_y) stands for itself and its image: (fx, -fy, fz) at (x, -y, z).
+void AddMirrorImage(const Panels& p, ForceMoment& fm) {
+  if (!p.mirror_y) return;
+  fm.force = {2 * fm.force.x(), 0, 2 * fm.force.z()};
+  fm.moment = {0, 2 * fm.moment.y(), 0};
+}
+
+void CheckSize(const Panels& p, std::span<const double> cp) {
   if (cp.size() != p.count)
     throw InputError("cp", fmt::format("{} pressure values for {} panels", cp.size(), p.count));
+}
+
+ForceMoment Sum(const Panels& p, std::span<const double> cp, const Eigen::Vector3d& about,
+                const std::vector<bool>& include, int only_component) {
+  CheckSize(p, cp);
   ForceMoment fm;
   for (std::size_t i = 0; i < p.count; ++i) {
     const int c = p.component[i];
@@ -25,18 +36,11 @@ ForceMoment Sum(const Panels& p, std::span<const double> cp, const Eigen::Vector
     fm.force += f;
     fm.moment += (p.Centroid(i) - about).cross(f);
   }
-  if (p.mirror_y) {  // add the mirror image: (fx, -fy, fz) at (x, -y, z)
-    fm.force = {2 * fm.force.x(), 0, 2 * fm.force.z()};
-    fm.moment = {0, 2 * fm.moment.y(), 0};
-  }
+  AddMirrorImage(p, fm);
   return fm;
 }
 
-}  // namespace
-
-BodyLoads IntegrateLoads(const Panels& p, std::span<const double> cp, const LoadReference& ref,
-                         const std::vector<bool>& include) {
-  const ForceMoment fm = Sum(p, cp, ref.moment_center, include, -1);
+BodyLoads ToCoefficients(const ForceMoment& fm, const LoadReference& ref) {
   const double fs = 1.0 / ref.area, ms = 1.0 / (ref.area * ref.length);
   BodyLoads l;
   l.CA = fm.force.x() * fs;
@@ -46,6 +50,30 @@ BodyLoads IntegrateLoads(const Panels& p, std::span<const double> cp, const Load
   l.Cm = fm.moment.y() * ms;
   l.Cn = -fm.moment.z() * ms;
   return l;
+}
+
+}  // namespace
+
+BodyLoads IntegrateLoads(const Panels& p, std::span<const double> cp, const LoadReference& ref,
+                         const std::vector<bool>& include) {
+  return ToCoefficients(Sum(p, cp, ref.moment_center, include, -1), ref);
+}
+
+std::vector<BodyLoads> IntegrateComponentLoads(const Panels& p, std::span<const double> cp, const LoadReference& ref) {
+  CheckSize(p, cp);
+  std::vector<ForceMoment> fm(p.component_names.size());
+  for (std::size_t i = 0; i < p.count; ++i) {
+    const Eigen::Vector3d f = -cp[i] * p.area[i] * p.Normal(i);
+    auto& c = fm[static_cast<std::size_t>(p.component[i])];
+    c.force += f;
+    c.moment += (p.Centroid(i) - ref.moment_center).cross(f);
+  }
+  std::vector<BodyLoads> out;
+  for (auto& c : fm) {
+    AddMirrorImage(p, c);
+    out.push_back(ToCoefficients(c, ref));
+  }
+  return out;
 }
 
 std::vector<bool> ForebodyComponents(const Panels& p, bool include_base) {

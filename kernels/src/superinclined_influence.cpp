@@ -2,16 +2,16 @@
 
 #include <cmath>
 
+#include "hypan/kernels/point3_ops.h"
+
 namespace hypan::kernels {
 namespace {
 
-double Dot(const Point3& u, const Point3& v) { return u.x * v.x + u.y * v.y + u.z * v.z; }
-Point3 Sub(const Point3& u, const Point3& v) { return {u.x - v.x, u.y - v.y, u.z - v.z}; }
-Point3 Cross(const Point3& u, const Point3& v) {
-  return {u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
-}
-Point3 Scale(double s, const Point3& u) { return {s * u.x, s * u.y, s * u.z}; }
-Point3 G(const Point3& u, double B) { return {u.x, -B * B * u.y, -B * B * u.z}; }
+using vec::Cross;
+using vec::Dot;
+using vec::G;
+using vec::Scale;
+using vec::Sub;
 
 }  // namespace
 

@@ -1,5 +1,7 @@
 #include "hypan/kernels/supersonic_influence.h"
 
+#include "hypan/kernels/point3_ops.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -165,14 +167,11 @@ EdgeResult IntegrateEdge(const LocalPoint2& d1, const LocalPoint2& d2, double h,
   return out;
 }
 
-double Dot(const Point3& u, const Point3& v) { return u.x * v.x + u.y * v.y + u.z * v.z; }
-Point3 Sub(const Point3& u, const Point3& v) { return {u.x - v.x, u.y - v.y, u.z - v.z}; }
-Point3 Cross(const Point3& u, const Point3& v) {
-  return {u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
-}
-Point3 Scale(double s, const Point3& u) { return {s * u.x, s * u.y, s * u.z}; }
-// uᵀ G v with G = diag(1, -B^2, -B^2): R^2 = dᵀ G d.
-double GDot(const Point3& u, const Point3& v, double B) { return u.x * v.x - B * B * (u.y * v.y + u.z * v.z); }
+using vec::Cross;
+using vec::Dot;
+using vec::GDot;
+using vec::Scale;
+using vec::Sub;
 
 }  // namespace
 
@@ -287,8 +286,8 @@ SupersonicSourceGradient SourceGradient(const SupersonicPanelFrame& f, const Poi
     A_eta += li.nu[i].eta * li.F1[i];
   }
   out.hH3 = side != 0 ? -std::numbers::pi * side : li.hH3;
-  const double B2 = f.B * f.B, hs = out.hH3 * f.B / std::sqrt(f.q);
-  const Point3 ge1{f.e1.x, -B2 * f.e1.y, -B2 * f.e1.z}, ge2{f.e2.x, -B2 * f.e2.y, -B2 * f.e2.z};
+  const double hs = out.hH3 * f.B / std::sqrt(f.q);
+  const Point3 ge1 = vec::G(f.e1, f.B), ge2 = vec::G(f.e2, f.B);
   out.grad = {f.J * (-A_xi * ge1.x + A_eta * ge2.x + hs * f.n.x), f.J * (-A_xi * ge1.y + A_eta * ge2.y + hs * f.n.y),
               f.J * (-A_xi * ge1.z + A_eta * ge2.z + hs * f.n.z)};
   return out;

@@ -10,6 +10,7 @@ __attribute__((simd("notinbranch"), const)) double log1p(double) noexcept;
 #include <algorithm>
 #include <cmath>
 
+#include "hypan/kernels/point3_ops.h"
 #include "hypan/kernels/supersonic_influence_batch.h"
 
 namespace hypan::kernels {
@@ -19,12 +20,12 @@ void SourcePanelSet::Add(const SupersonicPanelFrame& f, const Point3& a, const P
   a_.push_back(a);
   b_.push_back(b);
   c_.push_back(c);
-  const double B2 = B_ * B_;
+  const Point3 g1 = vec::G(f.e1, B_), g2 = vec::G(f.e2, B_);
   ax_.push_back(a.x), ay_.push_back(a.y), az_.push_back(a.z);
   bx_.push_back(b.x), by_.push_back(b.y), bz_.push_back(b.z);
   cx_.push_back(c.x), cy_.push_back(c.y), cz_.push_back(c.z);
-  g1x_.push_back(f.e1.x), g1y_.push_back(-B2 * f.e1.y), g1z_.push_back(-B2 * f.e1.z);
-  g2x_.push_back(f.e2.x), g2y_.push_back(-B2 * f.e2.y), g2z_.push_back(-B2 * f.e2.z);
+  g1x_.push_back(g1.x), g1y_.push_back(g1.y), g1z_.push_back(g1.z);
+  g2x_.push_back(g2.x), g2y_.push_back(g2.y), g2z_.push_back(g2.z);
   nx_.push_back(f.n.x), ny_.push_back(f.n.y), nz_.push_back(f.n.z);
   J_.push_back(f.J);
   hs_.push_back(f.status == PanelInclination::kSubinclined ? B_ / std::sqrt(f.q) : 0.0);

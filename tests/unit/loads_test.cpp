@@ -8,6 +8,7 @@
 
 #include "hypan/engine/bodies.h"
 #include "hypan/engine/cone_loads.h"
+#include "hypan/engine/errors.h"
 #include "support/test_bodies.h"
 
 namespace hypan::engine {
@@ -76,10 +77,11 @@ TEST(Loads, HalfBodyEqualsFullBody) {
   const LoadReference ref{0.3, 1.0, {0.5, 0, 0}};
   const BodyLoads a = IntegrateLoads(full, ConicalPressure(full, 0.1, 0.7, 0.02), ref, ForebodyComponents(full, false));
   const BodyLoads b = IntegrateLoads(half, ConicalPressure(half, 0.1, 0.7, 0.02), ref, ForebodyComponents(half, false));
-  // The same ring vertices; only quad diagonals differ in orientation after mirroring.
-  EXPECT_NEAR(b.CN / a.CN, 1.0, 2e-3);
-  EXPECT_NEAR(b.Cm / a.Cm, 1.0, 2e-3);
-  EXPECT_NEAR(b.CA / a.CA, 1.0, 2e-3);
+  // The full mesh is symmetric about y = 0 (32 facets: diagonals mirror across the plane), so
+  // the half body with its image is the same surface: equal to round-off.
+  EXPECT_NEAR(b.CN / a.CN, 1.0, 1e-12);
+  EXPECT_NEAR(b.Cm / a.Cm, 1.0, 1e-12);
+  EXPECT_NEAR(b.CA / a.CA, 1.0, 1e-12);
   EXPECT_EQ(b.CY, 0.0);
   EXPECT_EQ(b.Cn, 0.0);
 }
@@ -103,6 +105,33 @@ TEST(Loads, HingeMomentOfTheNose) {
   std::vector<bool> only_nose(p.component_names.size(), false);
   only_nose[nose] = true;
   EXPECT_NEAR(ch, IntegrateLoads(p, cp, {2.405, 40.25, hinge}, only_nose).Cm, 1e-14);
+}
+
+TEST(Loads, ComponentLoadsInOnePassEqualTheSelections) {
+  BodySpec s;
+  s.kind = "bent-nose";
+  s.nose_length = 3, s.diameter = 1, s.cylinder_length = 4, s.nose_deflection_deg = 3;
+  for (const bool half : {false, true}) {
+    s.half_body = half;
+    const Panels p = MakePanels(MakeBody(s));
+    const std::vector<double> cp = ConicalPressure(p, 0.1, 0.7, 0.02);
+    const LoadReference ref{0.8, 7.0, {1.5, 0, 0.1}};
+    const std::vector<BodyLoads> per = IntegrateComponentLoads(p, cp, ref);
+    ASSERT_EQ(per.size(), p.component_names.size());
+    for (std::size_t c = 0; c < per.size(); ++c) {
+      std::vector<bool> only(per.size(), false);
+      only[c] = true;
+      const BodyLoads one = IntegrateLoads(p, cp, ref, only);
+      // Same sums in the same order; only the compiler's FMA contraction may differ.
+      EXPECT_NEAR(per[c].CN, one.CN, 1e-14);
+      EXPECT_NEAR(per[c].CA, one.CA, 1e-14);
+      EXPECT_NEAR(per[c].CY, one.CY, 1e-14);
+      EXPECT_NEAR(per[c].Cm, one.Cm, 1e-14);
+      EXPECT_NEAR(per[c].Cn, one.Cn, 1e-14);
+      EXPECT_NEAR(per[c].Cl, one.Cl, 1e-14);
+    }
+  }
+  EXPECT_THROW(IntegrateComponentLoads(MakePanels(MakeBody(s)), std::vector<double>(3), {}), InputError);
 }
 
 TEST(Loads, WindAxes) {

@@ -117,22 +117,16 @@ double CompositeGauss(const std::function<double(double)>& f, double lo, double 
   return sum * hw;
 }
 
-// ---------------------------------------------------------------------------------- H1 oracle
-double OracleH1(const Point3& a, const Point3& b, const Point3& c, const Point3& p, double B,
-                double rel_tol = 1e-14) {
-  const Point3 n = Unit(Cross(Sub(b, a), Sub(c, a)));
-  const Point3 eu = Unit(Sub({1, 0, 0}, Mul(n.x, n))), ev = Cross(n, eu);
-  const double he = Dot(n, Sub(p, a));
-  const Point3 o = Sub(p, Mul(he, n));  // Euclidean foot of P
-  const Point3 vs[3] = {a, b, c};
+// The panel in Euclidean in-plane coordinates about P's foot o: u along e_u (the in-plane
+// projection of x̂, any in-plane unit if there is none), v along e_v = n × e_u; P = o + he n.
+// Both oracles slice it at constant v.
+struct SlicedPanel {
+  Point3 n, eu, ev, o;
+  double he;
   double u[3], v[3];
-  for (int i = 0; i < 3; ++i) {
-    u[i] = Dot(Sub(vs[i], o), eu);
-    v[i] = Dot(Sub(vs[i], o), ev);
-  }
-  const double qa = GDot(eu, eu, B);
-  auto slice = [&](double vv) {
-    double ua = 1e300, ub = -1e300;
+  // The triangle's chord on the slice v = vv: false if the slice misses it.
+  bool Chord(double vv, double& ua, double& ub) const {
+    ua = 1e300, ub = -1e300;
     for (int i = 0; i < 3; ++i) {
       const int j = (i + 1) % 3;
       if ((v[i] - vv) * (v[j] - vv) > 0 || v[i] == v[j]) continue;
@@ -140,7 +134,38 @@ double OracleH1(const Point3& a, const Point3& b, const Point3& c, const Point3&
       ua = std::min(ua, uu);
       ub = std::max(ub, uu);
     }
-    if (!(ub > ua)) return 0.0;
+    return ub > ua;
+  }
+};
+
+SlicedPanel SlicePanel(const Point3& a, const Point3& b, const Point3& c, const Point3& p) {
+  SlicedPanel s;
+  s.n = Unit(Cross(Sub(b, a), Sub(c, a)));
+  const Point3 eu = Sub({1, 0, 0}, Mul(s.n.x, s.n));
+  s.eu = Dot(eu, eu) > 1e-20 ? Unit(eu) : Unit(Cross(s.n, {0, 0, 1}));
+  s.ev = Cross(s.n, s.eu);
+  s.he = Dot(s.n, Sub(p, a));
+  s.o = Sub(p, Mul(s.he, s.n));
+  const Point3 vs[3] = {a, b, c};
+  for (int i = 0; i < 3; ++i) {
+    s.u[i] = Dot(Sub(vs[i], s.o), s.eu);
+    s.v[i] = Dot(Sub(vs[i], s.o), s.ev);
+  }
+  return s;
+}
+
+// ---------------------------------------------------------------------------------- H1 oracle
+double OracleH1(const Point3& a, const Point3& b, const Point3& c, const Point3& p, double B,
+                double rel_tol = 1e-14) {
+  const SlicedPanel sp = SlicePanel(a, b, c, p);
+  const Point3 &n = sp.n, &eu = sp.eu, &ev = sp.ev, &o = sp.o;
+  const double he = sp.he;
+  const double* v = sp.v;
+  const Point3 vs[3] = {a, b, c};
+  const double qa = GDot(eu, eu, B);
+  auto slice = [&](double vv) {
+    double ua, ub;
+    if (!sp.Chord(vv, ua, ub)) return 0.0;
     const Point3 w = Sub(Mul(vv, ev), Mul(he, n));  // Q - P = u e_u + w
     const double qb = 2 * GDot(eu, w, B), qc = GDot(w, w, B);
     const double sq = std::sqrt(std::max(qb * qb - 4 * qa * qc, 0.0));
@@ -707,18 +732,11 @@ TEST(SupersonicInfluence, ClassifiesInclinationAndFrame) {
 // tanh-sinh between the vertices' v, the edges' cone crossings and the v-extremes of the cone's
 // elliptic section (where the slice discriminant, quadratic in v, vanishes).
 double OracleH1Superinclined(const Point3& a, const Point3& b, const Point3& c, const Point3& p, double B) {
-  const Point3 n = Unit(Cross(Sub(b, a), Sub(c, a)));
-  Point3 eu = Sub({1, 0, 0}, Mul(n.x, n));
-  eu = Dot(eu, eu) > 1e-20 ? Unit(eu) : Unit(Cross(n, {0, 0, 1}));
-  const Point3 ev = Cross(n, eu);
-  const double he = Dot(n, Sub(p, a));
-  const Point3 o = Sub(p, Mul(he, n));
+  const SlicedPanel sp = SlicePanel(a, b, c, p);
+  const Point3 &n = sp.n, &eu = sp.eu, &ev = sp.ev, &o = sp.o;
+  const double he = sp.he;
+  const double* v = sp.v;
   const Point3 vs[3] = {a, b, c};
-  double u[3], v[3];
-  for (int i = 0; i < 3; ++i) {
-    u[i] = Dot(Sub(vs[i], o), eu);
-    v[i] = Dot(Sub(vs[i], o), ev);
-  }
   const double qa = GDot(eu, eu, B);  // < 0
   auto coeffs = [&](double vv, double& qb, double& qc) {
     const Point3 w = Sub(Mul(vv, ev), Mul(he, n));  // Q - P = u e_u + w
@@ -726,18 +744,12 @@ double OracleH1Superinclined(const Point3& a, const Point3& b, const Point3& c, 
     qc = GDot(w, w, B);
   };
   auto slice = [&](double vv) {
-    double ua = 1e300, ub = -1e300;
-    for (int i = 0; i < 3; ++i) {
-      const int j = (i + 1) % 3;
-      if ((v[i] - vv) * (v[j] - vv) > 0 || v[i] == v[j]) continue;
-      const double uu = u[i] + (vv - v[i]) * (u[j] - u[i]) / (v[j] - v[i]);
-      ua = std::min(ua, uu);
-      ub = std::max(ub, uu);
-    }
+    double ua, ub;
+    if (!sp.Chord(vv, ua, ub)) return 0.0;
     double qb, qc;
     coeffs(vv, qb, qc);
     const double disc = qb * qb - 4 * qa * qc;
-    if (!(ub > ua) || !(disc > 0)) return 0.0;
+    if (!(disc > 0)) return 0.0;
     const double sq = std::sqrt(disc);
     const double r1 = (-qb + sq) / (2 * qa), r2 = (-qb - sq) / (2 * qa);  // qa < 0: r1 < r2
     const double lo = std::max(ua, r1), hi = std::min(ub, r2);

@@ -27,6 +27,10 @@ struct BodyLoads {
 BodyLoads IntegrateLoads(const Panels& panels, std::span<const double> cp, const LoadReference& ref,
                          const std::vector<bool>& include = {});
 
+// The loads of every component (indexed by component id) in one pass over the panels.
+std::vector<BodyLoads> IntegrateComponentLoads(const Panels& panels, std::span<const double> cp,
+                                               const LoadReference& ref);
+
 // The standard selection: every component except "base" (forebody loads), or all of them.
 std::vector<bool> ForebodyComponents(const Panels& panels, bool include_base);
 
