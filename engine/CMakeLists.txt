@@ -18,6 +18,10 @@ add_library(hypan_engine STATIC
   src/loads.cpp
   src/influence_assembly.cpp
   src/steady_linear.cpp
+  src/harmonic_assembly.cpp
+  src/motion.cpp
+  src/unsteady_linear.cpp
+  src/unsteady_loads.cpp
 )
 add_library(hypan::engine ALIAS hypan_engine)
 target_include_directories(hypan_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

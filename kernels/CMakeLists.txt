@@ -2,6 +2,7 @@
 add_library(hypan_kernels STATIC
   src/cubic_interpolation.cpp
   src/supersonic_influence.cpp
+  src/harmonic_influence.cpp
   src/supersonic_influence_batch.cpp
   src/superinclined_influence.cpp
 )

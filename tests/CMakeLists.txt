@@ -19,7 +19,8 @@ hypan_add_gtest(kernels_unit_tests unit
   unit/cubic_interpolation_test.cpp
   unit/pressure_rules_test.cpp
   unit/supersonic_influence_test.cpp
-  unit/supersonic_influence_batch_test.cpp)
+  unit/supersonic_influence_batch_test.cpp
+  unit/harmonic_influence_test.cpp)
 hypan_add_gtest(engine_unit_tests unit
   unit/perfect_gas_test.cpp
   unit/cone_loads_test.cpp
@@ -28,7 +29,8 @@ hypan_add_gtest(engine_unit_tests unit
   unit/mesh_io_test.cpp
   unit/panels_test.cpp
   unit/mesh_checks_test.cpp
-  unit/loads_test.cpp)
+  unit/loads_test.cpp
+  unit/motion_test.cpp)
 hypan_add_gtest(batch_unit_tests unit
   unit/job_test.cpp
   unit/cone_cases_test.cpp
@@ -43,7 +45,8 @@ hypan_add_gtest(cone_validation_tests validation
   validation/domain_of_dependence_test.cpp
   validation/block_solver_test.cpp)
 hypan_add_gtest(panel_validation_tests validation
-  validation/steady_linear_test.cpp)
+  validation/steady_linear_test.cpp
+  validation/unsteady_linear_test.cpp)
 
 # The command line, exercised as a user would (exit codes, stdout/stderr, JSON keys).
 add_test(NAME cli_contract

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <complex>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <limits>
@@ -58,6 +60,19 @@ struct DerivativeRowH5 {
   char message[kMessageChars];
   double CN_alpha, Cm_alpha, xcp;
   double body[kBodyKeys];
+  double k_eval, CNq_plus_CNalphadot, Cmq_plus_Cmalphadot, CN_alphadot, Cm_alphadot, CN_q, Cm_q;
+};
+// /motions: one row per (case, motion), `case` indexing /cases; /gaf: one row per (case, i, j).
+constexpr std::size_t kNameChars = 64;
+struct MotionRowH5 {
+  std::int64_t case_index;
+  char motion[kNameChars];
+  double CN_re, CN_im, CA_re, CA_im, CY_re, CY_im, Cm_re, Cm_im, Cn_re, Cn_im, Cl_re, Cl_im, Ch_re, Ch_im;
+};
+struct GafRowH5 {
+  std::int64_t case_index;
+  char mode_i[kNameChars], mode_j[kNameChars];
+  double re, im;
 };
 
 std::size_t BodyIndex(const std::string& key) {
@@ -79,6 +94,29 @@ hid_t FixedString(std::size_t n) {
   return t;
 }
 
+hid_t MotionType(bool with_hinge) {
+  const hid_t t = H5Tcreate(H5T_COMPOUND, sizeof(MotionRowH5));
+  const Id sn(FixedString(kNameChars), H5Tclose, "string type");
+  H5Tinsert(t, "case", HOFFSET(MotionRowH5, case_index), H5T_NATIVE_INT64);
+  H5Tinsert(t, "motion", HOFFSET(MotionRowH5, motion), sn);
+#define HYPAN_F(name) H5Tinsert(t, #name, HOFFSET(MotionRowH5, name), H5T_NATIVE_DOUBLE)
+  HYPAN_F(CN_re), HYPAN_F(CN_im), HYPAN_F(CA_re), HYPAN_F(CA_im), HYPAN_F(CY_re), HYPAN_F(CY_im);
+  HYPAN_F(Cm_re), HYPAN_F(Cm_im), HYPAN_F(Cn_re), HYPAN_F(Cn_im), HYPAN_F(Cl_re), HYPAN_F(Cl_im);
+  if (with_hinge) HYPAN_F(Ch_re), HYPAN_F(Ch_im);
+#undef HYPAN_F
+  return t;
+}
+hid_t GafType() {
+  const hid_t t = H5Tcreate(H5T_COMPOUND, sizeof(GafRowH5));
+  const Id sn(FixedString(kNameChars), H5Tclose, "string type");
+  H5Tinsert(t, "case", HOFFSET(GafRowH5, case_index), H5T_NATIVE_INT64);
+  H5Tinsert(t, "mode_i", HOFFSET(GafRowH5, mode_i), sn);
+  H5Tinsert(t, "mode_j", HOFFSET(GafRowH5, mode_j), sn);
+  H5Tinsert(t, "re", HOFFSET(GafRowH5, re), H5T_NATIVE_DOUBLE);
+  H5Tinsert(t, "im", HOFFSET(GafRowH5, im), H5T_NATIVE_DOUBLE);
+  return t;
+}
+
 hid_t CaseType(bool with_hinge, const std::vector<std::string>& body_keys) {
   const hid_t t = H5Tcreate(H5T_COMPOUND, sizeof(CaseRow));
   const Id s8(FixedString(8), H5Tclose, "string type"), sm(FixedString(kMessageChars), H5Tclose, "string type");
@@ -96,7 +134,7 @@ hid_t CaseType(bool with_hinge, const std::vector<std::string>& body_keys) {
   return t;
 }
 
-hid_t DerivativeType(const std::vector<std::string>& body_keys) {
+hid_t DerivativeType(const std::vector<std::string>& body_keys, bool with_dynamic) {
   const hid_t t = H5Tcreate(H5T_COMPOUND, sizeof(DerivativeRowH5));
   const Id s8(FixedString(8), H5Tclose, "string type"), sm(FixedString(kMessageChars), H5Tclose, "string type");
 #define HYPAN_F(name) H5Tinsert(t, #name, HOFFSET(DerivativeRowH5, name), H5T_NATIVE_DOUBLE)
@@ -105,6 +143,10 @@ hid_t DerivativeType(const std::vector<std::string>& body_keys) {
   H5Tinsert(t, "message", HOFFSET(DerivativeRowH5, message), sm);
   HYPAN_F(CN_alpha), HYPAN_F(Cm_alpha), HYPAN_F(xcp);
   InsertBodyColumns<DerivativeRowH5>(t, body_keys);
+  if (with_dynamic) {
+    HYPAN_F(k_eval), HYPAN_F(CNq_plus_CNalphadot), HYPAN_F(Cmq_plus_Cmalphadot), HYPAN_F(CN_alphadot);
+    HYPAN_F(Cm_alphadot), HYPAN_F(CN_q), HYPAN_F(Cm_q);
+  }
 #undef HYPAN_F
   return t;
 }
@@ -163,15 +205,23 @@ DerivativeRowH5 ToRow(const DerivativeRow& d) {
   Put(r.message, d.message);
   r.CN_alpha = d.CN_alpha, r.Cm_alpha = d.Cm_alpha, r.xcp = d.xcp;
   PutBody(r, d.body);
+  if (d.dynamic) {
+    const auto& y = *d.dynamic;
+    r.k_eval = y.k_eval, r.CNq_plus_CNalphadot = y.CNq_plus_CNalphadot, r.Cmq_plus_Cmalphadot = y.Cmq_plus_Cmalphadot;
+    r.CN_alphadot = y.CN_alphadot, r.Cm_alphadot = y.Cm_alphadot, r.CN_q = y.CN_q, r.Cm_q = y.Cm_q;
+  }
   return r;
 }
-DerivativeRow FromRow(const DerivativeRowH5& r, const std::vector<std::string>& body_keys) {
+DerivativeRow FromRow(const DerivativeRowH5& r, const std::vector<std::string>& body_keys, bool dynamic) {
   DerivativeRow d;
   d.mach = r.mach, d.k = r.k;
   d.status = Get(r.status);
   d.message = Get(r.message);
   d.CN_alpha = r.CN_alpha, d.Cm_alpha = r.Cm_alpha, d.xcp = r.xcp;
   d.body = GetBody(r, body_keys);
+  if (dynamic)
+    d.dynamic = DerivativeRow::Dynamic{r.k_eval,      r.CNq_plus_CNalphadot, r.Cmq_plus_Cmalphadot, r.CN_alphadot,
+                                       r.Cm_alphadot, r.CN_q,                r.Cm_q};
   return d;
 }
 
@@ -258,13 +308,101 @@ void WriteAtomically(const std::string& path, F fill) {
 
 void WriteGroupTables(hid_t where, const GroupResult& g, bool has_hinge) {
   std::vector<CaseRow> cases;
-  for (const auto& c : g.cases) cases.push_back(ToRow(c));
+  std::vector<MotionRowH5> motions;
+  std::vector<GafRowH5> gaf;
+  for (const auto& c : g.cases) {
+    const auto index = static_cast<std::int64_t>(cases.size());
+    cases.push_back(ToRow(c));
+    for (const auto& m : c.motions) {
+      MotionRowH5 r{};
+      r.case_index = index;
+      Put(r.motion, m.name);
+      r.CN_re = m.CN.real(), r.CN_im = m.CN.imag(), r.CA_re = m.CA.real(), r.CA_im = m.CA.imag();
+      r.CY_re = m.CY.real(), r.CY_im = m.CY.imag(), r.Cm_re = m.Cm.real(), r.Cm_im = m.Cm.imag();
+      r.Cn_re = m.Cn.real(), r.Cn_im = m.Cn.imag(), r.Cl_re = m.Cl.real(), r.Cl_im = m.Cl.imag();
+      if (m.Ch) r.Ch_re = m.Ch->real(), r.Ch_im = m.Ch->imag();
+      motions.push_back(r);
+    }
+    for (std::size_t i = 0; i < c.gaf.size(); ++i)
+      for (std::size_t j = 0; j < c.gaf[i].size(); ++j) {
+        GafRowH5 r{};
+        r.case_index = index;
+        Put(r.mode_i, c.motions.at(i).name);
+        Put(r.mode_j, c.motions.at(j).name);
+        r.re = c.gaf[i][j].real(), r.im = c.gaf[i][j].imag();
+        gaf.push_back(r);
+      }
+  }
   std::vector<DerivativeRowH5> derivs;
-  for (const auto& d : g.derivatives) derivs.push_back(ToRow(d));
+  bool dynamic = false;
+  for (const auto& d : g.derivatives) {
+    derivs.push_back(ToRow(d));
+    dynamic = dynamic || d.dynamic.has_value();
+  }
   const std::vector<std::string> keys = BodyKeysOf(g);
-  const Id ct(CaseType(has_hinge, keys), H5Tclose, "case type"), dt(DerivativeType(keys), H5Tclose, "derivative type");
+  const Id ct(CaseType(has_hinge, keys), H5Tclose, "case type"),
+      dt(DerivativeType(keys, dynamic), H5Tclose, "derivative type");
   WriteTable(where, "cases", ct, cases.data(), cases.size());
   WriteTable(where, "derivatives", dt, derivs.data(), derivs.size());
+  if (!motions.empty()) {
+    const Id mt(MotionType(has_hinge), H5Tclose, "motion type"), gt(GafType(), H5Tclose, "gaf type");
+    WriteTable(where, "motions", mt, motions.data(), motions.size());
+    WriteTable(where, "gaf", gt, gaf.data(), gaf.size());
+  }
+}
+
+// Reads /motions and /gaf back into the cases they index.
+void ReadMotions(hid_t file, std::vector<CaseResult>& cases) {
+  if (H5Lexists(file, "motions", H5P_DEFAULT) <= 0) return;
+  bool hinge = false;
+  {
+    const Id set(H5Dopen2(file, "motions", H5P_DEFAULT), H5Dclose, "open motions");
+    hinge = HasMember(set, "Ch_re");
+  }
+  const Id mt(MotionType(true), H5Tclose, "motion type"), gt(GafType(), H5Tclose, "gaf type");
+  auto at = [&](std::int64_t i) -> CaseResult& {
+    if (i < 0 || static_cast<std::size_t>(i) >= cases.size()) throw std::runtime_error("HDF5: motion row of no case");
+    return cases[static_cast<std::size_t>(i)];
+  };
+  for (const auto& r : ReadTable<MotionRowH5>(file, "motions", mt)) {
+    CaseResult::MotionLoads m{Get(r.motion), {r.CN_re, r.CN_im}, {r.CA_re, r.CA_im}, {r.CY_re, r.CY_im},
+                              {r.Cm_re, r.Cm_im}, {r.Cn_re, r.Cn_im}, {r.Cl_re, r.Cl_im}, std::nullopt};
+    if (hinge) m.Ch = std::complex<double>(r.Ch_re, r.Ch_im);
+    at(r.case_index).motions.push_back(m);
+  }
+  for (auto& c : cases)
+    if (!c.motions.empty()) c.gaf.assign(c.motions.size(), std::vector<std::complex<double>>(c.motions.size()));
+  for (const auto& r : ReadTable<GafRowH5>(file, "gaf", gt)) {
+    CaseResult& c = at(r.case_index);
+    auto index = [&](const std::string& name) {
+      for (std::size_t i = 0; i < c.motions.size(); ++i)
+        if (c.motions[i].name == name) return i;
+      throw std::runtime_error("HDF5: generalized force of unknown motion " + name);
+    };
+    c.gaf[index(Get(r.mode_i))][index(Get(r.mode_j))] = {r.re, r.im};
+  }
+}
+
+// /cases, /derivatives, /motions and /gaf of a results file or part file.
+void ReadResultTables(hid_t file, const std::string& what, std::vector<CaseResult>& cases,
+                      std::vector<DerivativeRow>& derivatives, bool& hinge) {
+  std::vector<std::string> keys;
+  {
+    const Id set(H5Dopen2(file, "cases", H5P_DEFAULT), H5Dclose, what + ": no /cases table");
+    hinge = HasMember(set, "Ch");
+    keys = PresentBodyKeys(set);
+  }
+  bool dynamic = false;
+  {
+    const Id set(H5Dopen2(file, "derivatives", H5P_DEFAULT), H5Dclose, what + ": no /derivatives table");
+    dynamic = HasMember(set, "CN_q");
+  }
+  const Id ct(CaseType(true, SweepableBodyKeys()), H5Tclose, "case type"),
+      dt(DerivativeType(SweepableBodyKeys(), true), H5Tclose, "derivative type");
+  for (const auto& r : ReadTable<CaseRow>(file, "cases", ct)) cases.push_back(FromRow(r, hinge, keys));
+  for (const auto& r : ReadTable<DerivativeRowH5>(file, "derivatives", dt))
+    derivatives.push_back(FromRow(r, keys, dynamic));
+  ReadMotions(file, cases);
 }
 
 std::vector<double> Flatten(const std::vector<std::vector<double>>& m) {
@@ -289,16 +427,7 @@ GroupResult ReadGroupPart(const std::string& path) {
   const Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open " + path);
   GroupResult g;
   bool hinge = false;
-  std::vector<std::string> keys;
-  {
-    const Id set(H5Dopen2(file, "cases", H5P_DEFAULT), H5Dclose, "open cases");
-    hinge = HasMember(set, "Ch");
-    keys = PresentBodyKeys(set);
-  }
-  const Id ct(CaseType(true, SweepableBodyKeys()), H5Tclose, "case type"),
-      dt(DerivativeType(SweepableBodyKeys()), H5Tclose, "derivative type");
-  for (const auto& r : ReadTable<CaseRow>(file, "cases", ct)) g.cases.push_back(FromRow(r, hinge, keys));
-  for (const auto& r : ReadTable<DerivativeRowH5>(file, "derivatives", dt)) g.derivatives.push_back(FromRow(r, keys));
+  ReadResultTables(file, path, g.cases, g.derivatives, hinge);
   if (H5Lexists(file, "cp", H5P_DEFAULT) > 0) {
     const Id set(H5Dopen2(file, "cp", H5P_DEFAULT), H5Dclose, "open cp");
     const Id space(H5Dget_space(set), H5Sclose, "dataspace");
@@ -383,16 +512,7 @@ ResultsSummary ReadResultsSummary(const std::string& path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open " + path + " (not an HDF5 file?)");
   ResultsSummary s;
-  std::vector<std::string> keys;
-  {
-    const Id set(H5Dopen2(file, "cases", H5P_DEFAULT), H5Dclose, path + ": no /cases table");
-    s.has_hinge = HasMember(set, "Ch");
-    keys = PresentBodyKeys(set);
-  }
-  const Id ct(CaseType(true, SweepableBodyKeys()), H5Tclose, "case type"),
-      dt(DerivativeType(SweepableBodyKeys()), H5Tclose, "derivative type");
-  for (const auto& r : ReadTable<CaseRow>(file, "cases", ct)) s.cases.push_back(FromRow(r, s.has_hinge, keys));
-  for (const auto& r : ReadTable<DerivativeRowH5>(file, "derivatives", dt)) s.derivatives.push_back(FromRow(r, keys));
+  ReadResultTables(file, path, s.cases, s.derivatives, s.has_hinge);
   if (H5Lexists(file, "cp", H5P_DEFAULT) > 0) {
     const Id cp(H5Gopen2(file, "cp", H5P_DEFAULT), H5Gclose, "open cp");
     H5G_info_t info;

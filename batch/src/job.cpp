@@ -26,7 +26,8 @@ const std::map<std::string, std::vector<std::string>>& ValidKeys() {
                 "rotate_deg"}},
       {"flow", {"mach", "alpha_deg", "beta_deg", "k", "gamma"}},
       {"reference", {"area", "length", "moment_center"}},
-      {"method", {"model", "pressure", "base_pressure"}},
+      {"method", {"model", "pressure", "base_pressure", "harmonic_tolerance", "harmonic_max_level"}},
+      {"motion", {"pivot", "rigid", "modes", "rate_normalization"}},
       {"output", {"cp", "store_cp"}},
   };
   return keys;
@@ -333,6 +334,10 @@ const std::vector<std::string>& KnownPressureRules() {
 
 bool IsConeModel(const std::string& model) { return model.rfind("cone-", 0) == 0; }
 
+bool Job::Unsteady() const {
+  return motion.present || std::any_of(flow.k.begin(), flow.k.end(), [](double k) { return k > 0; });
+}
+
 Job ParseJobText(const std::string& text, const std::string& source_name, JobPurpose purpose) {
   Job job;
   job.path = source_name;
@@ -370,10 +375,8 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
   angles("beta_deg", job.flow.beta_deg);
   if (const auto* n = flow->get("k")) {
     job.flow.k = r.Sweep(*n, "k");
-    RequireAll(r, *n, job.flow.k, "k", [](double k) { return k >= 0.0; }, "reduced frequency must be >= 0");
-    for (double k : job.flow.k)
-      if (k != 0.0)
-        r.Fail(n->source(), "k > 0 needs the unsteady method, which is not implemented yet (use k = 0)");
+    RequireAll(r, *n, job.flow.k, "k", [](double k) { return k >= 0.0 && k <= 50.0; },
+               "reduced frequency must be in [0, 50]");
   }
   if (const auto* n = flow->get("gamma")) {
     job.flow.gamma = r.Number(*n, "gamma");
@@ -417,6 +420,69 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
         job.method.base_cp = r.Number(*n, "base_pressure");
       }
     }
+    if (const auto* n = method->get("harmonic_tolerance")) {
+      job.method.harmonic_tolerance = r.Number(*n, "harmonic_tolerance");
+      if (!(job.method.harmonic_tolerance > 0 && job.method.harmonic_tolerance < 1))
+        r.Fail(n->source(), "'harmonic_tolerance' must be in (0, 1)");
+    }
+    if (const auto* n = method->get("harmonic_max_level")) {
+      const auto v = n->value<std::int64_t>();
+      if (!v || *v < 0 || *v > 8) r.Fail(n->source(), "'harmonic_max_level' must be an integer in [0, 8]");
+      job.method.harmonic_max_level = static_cast<int>(*v);
+    }
+  }
+  if (const toml::table* motion = root["motion"].as_table()) {
+    job.motion.present = true;
+    if (const auto* n = motion->get("pivot")) job.motion.pivot = r.Number(*n, "pivot");
+    if (const auto* n = motion->get("rigid")) {
+      const toml::array* arr = n->as_array();
+      if (!arr) r.Fail(n->source(), "'rigid' must be a list of \"pitch\", \"plunge\", \"yaw\", \"side\"");
+      job.motion.rigid.clear();
+      for (const auto& e : *arr) {
+        const auto v = e.value<std::string>();
+        static const std::vector<std::string> known{"pitch", "plunge", "yaw", "side"};
+        if (!v || std::find(known.begin(), known.end(), *v) == known.end())
+          r.Fail(e.source(), "rigid motions are \"pitch\", \"plunge\", \"yaw\" and \"side\"");
+        if (std::find(job.motion.rigid.begin(), job.motion.rigid.end(), *v) != job.motion.rigid.end())
+          r.Fail(e.source(), fmt::format("motion '{}' listed twice", *v));
+        job.motion.rigid.push_back(*v);
+      }
+    }
+    if (const auto* n = motion->get("modes")) {
+      const toml::array* arr = n->as_array();
+      if (!arr) r.Fail(n->source(), "'modes' must be a list of { name = \"...\", file = \"...\" }");
+      for (const auto& e : *arr) {
+        const toml::table* t = e.as_table();
+        const auto name = t ? t->get_as<std::string>("name") : nullptr;
+        const auto file = t ? t->get_as<std::string>("file") : nullptr;
+        if (!name || !file) r.Fail(e.source(), "a mode needs name = \"...\" and file = \"...\"");
+        for (const auto& [key, _] : *t)
+          if (key.str() != "name" && key.str() != "file")
+            r.Fail(key.source(), fmt::format("unknown key '{}' in a mode (name, file)", key.str()));
+        const std::filesystem::path path(name ? file->get() : std::string());
+        ModeSpec m{name->get(), (path.is_relative() ? r.folder() / path : path).string()};
+        if (!std::filesystem::exists(m.file)) r.Fail(file->source(), fmt::format("mode file '{}' not found", m.file));
+        for (const auto& other : job.motion.modes)
+          if (other.name == m.name) r.Fail(name->source(), fmt::format("mode '{}' given twice", m.name));
+        for (const auto& rigid : job.motion.rigid)
+          if (rigid == m.name) r.Fail(name->source(), fmt::format("mode name '{}' is a rigid motion's", m.name));
+        job.motion.modes.push_back(m);
+      }
+    }
+    if (const auto* n = motion->get("rate_normalization")) {
+      const auto v = n->value<std::string>();
+      if (!v || (*v != "qL/V" && *v != "qL/2V"))
+        r.Fail(n->source(), "'rate_normalization' must be \"qL/V\" or \"qL/2V\"");
+      job.motion.rate_normalization = *v;
+      job.motion.rate_factor = *v == "qL/2V" ? 2.0 : 1.0;
+    }
+    if (job.motion.rigid.empty() && job.motion.modes.empty())
+      r.Fail(motion->source(), "[motion] lists no motion (rigid or modes)");
+  }
+  if (purpose == JobPurpose::kRun && job.Unsteady() && IsConeModel(job.method.model)) {
+    const toml::node* where = root["flow"]["k"].node();
+    r.Fail(where ? where->source() : root["motion"].node()->source(),
+           fmt::format("model '{}' is steady: k > 0 and [motion] need a panel model (\"linear\")", job.method.model));
   }
   if (const toml::table* output = root["output"].as_table()) {
     if (const auto* n = output->get("cp")) {

@@ -2,9 +2,12 @@
 
 #include <chrono>
 #include <cmath>
+#include <complex>
+#include <memory>
 #include <numbers>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "hypan/batch/mesh_output.h"
 #include "hypan/engine/bodies.h"
@@ -12,6 +15,8 @@
 #include "hypan/engine/loads.h"
 #include "hypan/engine/panels.h"
 #include "hypan/engine/steady_linear.h"
+#include "hypan/engine/unsteady_linear.h"
+#include "hypan/engine/unsteady_loads.h"
 #include "hypan/kernels/pressure_rules.h"
 
 namespace hypan::batch {
@@ -29,6 +34,36 @@ kernels::PressureRule RuleOf(const std::string& name) {
 int ComponentIndex(const engine::Panels& p, const std::string& name) {
   for (std::size_t c = 0; c < p.component_names.size(); ++c)
     if (p.component_names[c] == name) return static_cast<int>(c);
+  return -1;
+}
+
+// The k -> 0 limit of the damping derivatives is evaluated at this k (their O(k^2) change is
+// ~1e-6 relative there, far below the discretisation error; docs/unsteady-linear.md).
+constexpr double kQuasiSteadyK = 1e-3;
+
+// A phase change above this across one panel (λ Δx) leaves fewer than ~10 panels per pressure
+// wavelength: warn.
+constexpr double kMaxPhasePerPanel = 0.6;
+
+std::vector<engine::MotionField> JobMotions(const Job& job, const engine::SurfaceMesh& mesh,
+                                            const engine::Panels& panels, const engine::LoadReference& ref) {
+  std::vector<engine::MotionField> out;
+  const double pivot = job.motion.pivot.value_or(ref.moment_center.x());
+  for (const std::string& r : job.motion.rigid) {
+    if (r == "pitch") out.push_back(engine::PitchMotion(panels, pivot, ref.length));
+    if (r == "plunge") out.push_back(engine::PlungeMotion(panels, ref.length));
+    if (r == "yaw") out.push_back(engine::YawMotion(panels, pivot, ref.length));
+    if (r == "side") out.push_back(engine::SideMotion(panels, ref.length));
+  }
+  for (const ModeSpec& m : job.motion.modes)
+    out.push_back(engine::VertexMotion(mesh, panels, m.name, engine::ReadModeFile(m.file, mesh.vertices.size()),
+                                       ref.length));
+  return out;
+}
+
+int MotionIndex(const std::vector<engine::MotionField>& motions, const std::string& name) {
+  for (std::size_t i = 0; i < motions.size(); ++i)
+    if (motions[i].name == name) return static_cast<int>(i);
   return -1;
 }
 
@@ -73,35 +108,101 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
   const int hinged = job.body.kind == "bent-nose" ? ComponentIndex(panels, "nose") : -1;
   const Eigen::Vector3d hinge{job.body.hinge_x >= 0 ? job.body.hinge_x : job.body.nose_length, 0, 0};
 
+  const bool unsteady = job.Unsteady();
+  const std::vector<engine::MotionField> motions =
+      unsteady ? JobMotions(job, surface.mesh, panels, ref) : std::vector<engine::MotionField>{};
+  const int pitch = MotionIndex(motions, "pitch"), plunge = MotionIndex(motions, "plunge");
+  engine::UnsteadyLinearOptions uopt;
+  uopt.kernel.tolerance = job.method.harmonic_tolerance;
+  uopt.kernel.max_level = job.method.harmonic_max_level;
+  // Assembles the harmonic model at k with every motion.
+  auto harmonic = [&](const engine::SteadyLinearModel& m, double k) {
+    auto u = std::make_unique<engine::UnsteadyLinearModel>(m, k, ref.length, uopt);
+    for (const auto& motion : motions) u->AddMotion(motion);
+    return u;
+  };
+  auto complex_of = [](const engine::ComplexBodyLoads& l, double engine::BodyLoads::*f) {
+    return std::complex<double>(l.re.*f, l.im.*f);
+  };
+
   for (double mach : job.flow.mach) {
+    std::optional<engine::SteadyLinearModel> model;
+    DerivativeRow steady_row;
+    steady_row.mach = mach;
+    engine::SteadySurfaceFlow f0;
+    const auto start = std::chrono::steady_clock::now();
+    try {
+      model.emplace(panels, mach, opt);
+      f0 = model->Solve(0.0, 0.0);
+      const engine::BodyLoads la = engine::IntegrateLoads(panels, f0.cp_alpha, ref, include);
+      steady_row.CN_alpha = la.CN;
+      steady_row.Cm_alpha = la.Cm;
+      steady_row.xcp = ref.moment_center.x() / ref.length - la.Cm / la.CN;
+    } catch (const engine::SuperinclinedError& e) {
+      steady_row.status = "failed";
+      steady_row.message = fmt::format("{}: mach = {}: {}", job.flow.mach_location, mach, e.what());
+    } catch (const engine::NumericalError& e) {
+      steady_row.status = "failed";
+      steady_row.message = fmt::format("{}: mach = {}: {}", job.flow.mach_location, mach, e.what());
+    }
+    if (steady_row.status != "ok") model.reset();
+    if (model && options.log) {
+      const auto& st = model->statistics();
+      options.log(fmt::format("M = {}: {} panels ({} active), {} influence pairs, {} blocks (largest {}), "
+                              "assembled and factored in {:.3f} s",
+                              mach, st.panels, st.active_panels, st.nonzeros, st.blocks.blocks,
+                              st.blocks.largest_block, Seconds(start)));
+    }
     for (double k : job.flow.k) {
-      DerivativeRow d;
-      d.mach = mach;
+      DerivativeRow d = steady_row;
       d.k = k;
-      std::optional<engine::SteadyLinearModel> model;
-      const auto start = std::chrono::steady_clock::now();
-      try {
-        model.emplace(panels, mach, opt);
-        const engine::SteadySurfaceFlow f0 = model->Solve(0.0, 0.0);
-        const engine::BodyLoads la = engine::IntegrateLoads(panels, f0.cp_alpha, ref, include);
-        d.CN_alpha = la.CN;
-        d.Cm_alpha = la.Cm;
-        d.xcp = ref.moment_center.x() / ref.length - la.Cm / la.CN;
-      } catch (const engine::SuperinclinedError& e) {
-        d.status = "failed";
-        d.message = fmt::format("{}: mach = {}: {}", job.flow.mach_location, mach, e.what());
-      } catch (const engine::NumericalError& e) {
-        d.status = "failed";
-        d.message = fmt::format("{}: mach = {}: {}", job.flow.mach_location, mach, e.what());
+      std::unique_ptr<engine::UnsteadyLinearModel> um;
+      if (model && unsteady) {
+        const auto ustart = std::chrono::steady_clock::now();
+        try {
+          if (k > 0) um = harmonic(*model, k);
+          if (pitch >= 0 && plunge >= 0) {
+            std::unique_ptr<engine::UnsteadyLinearModel> quasi;
+            const engine::UnsteadyLinearModel& dm = k > 0 ? *um : *(quasi = harmonic(*model, kQuasiSteadyK));
+            const double ke = dm.k();
+            const engine::ComplexBodyLoads lp = engine::IntegrateComplexLoads(panels, dm.Pressure(f0, pitch).cp, ref, include);
+            const engine::ComplexBodyLoads lz = engine::IntegrateComplexLoads(panels, dm.Pressure(f0, plunge).cp, ref, include);
+            const engine::PitchPlungeDerivatives pd = engine::DerivativesFromPitchPlunge(
+                complex_of(lp, &engine::BodyLoads::CN), complex_of(lp, &engine::BodyLoads::Cm),
+                complex_of(lz, &engine::BodyLoads::CN), complex_of(lz, &engine::BodyLoads::Cm), ke);
+            const double rf = job.motion.rate_factor;
+            d.dynamic = DerivativeRow::Dynamic{ke,
+                                               rf * pd.CNq_plus_CNalphadot,
+                                               rf * pd.Cmq_plus_Cmalphadot,
+                                               rf * pd.CN_alphadot,
+                                               rf * pd.Cm_alphadot,
+                                               rf * pd.CN_q,
+                                               rf * pd.Cm_q};
+          }
+          const engine::UnsteadyLinearModel* shown = um.get();
+          if (shown) {
+            const auto& us = shown->statistics();
+            if (us.max_phase_per_panel > kMaxPhasePerPanel)
+              d.message = fmt::format("k = {}: the phase changes by up to {:.2f} rad across a panel (λ Δx); "
+                                      "below {} the mesh resolves the pressure wave (refine axially)",
+                                      k, us.max_phase_per_panel, kMaxPhasePerPanel);
+            if (options.log)
+              options.log(fmt::format("M = {}, k = {}: harmonic system of {} pairs ({} sub-triangles), {} motions, "
+                                      "assembled, factored and solved in {:.3f} s; max phase per panel {:.3f}",
+                                      mach, k, us.pairs, us.triangles, motions.size(), Seconds(ustart),
+                                      us.max_phase_per_panel));
+          }
+        } catch (const engine::InputError& e) {
+          d.status = "failed";
+          d.message = fmt::format("k = {}: {}", k, e.what());
+          um.reset();
+        } catch (const engine::NumericalError& e) {
+          d.status = "failed";
+          d.message = fmt::format("k = {}: {}", k, e.what());
+          um.reset();
+        }
       }
       out.derivatives.push_back(d);
-      if (model && options.log) {
-        const auto& st = model->statistics();
-        options.log(fmt::format("M = {}: {} panels ({} active), {} influence pairs, {} blocks (largest {}), "
-                                "assembled and factored in {:.3f} s",
-                                mach, st.panels, st.active_panels, st.nonzeros, st.blocks.blocks,
-                                st.blocks.largest_block, Seconds(start)));
-      }
       const double vacuum_cp = kernels::VacuumCp(mach, job.flow.gamma);
       const auto cases_start = std::chrono::steady_clock::now();
       const std::size_t cases_before = out.cases.size();
@@ -112,6 +213,7 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
             out.cases.push_back(r);
             continue;
           }
+          r.message.clear();
           const double a = alpha_deg * kDeg, b = beta_deg * kDeg;
           engine::SteadySurfaceFlow f;
           try {
@@ -152,8 +254,41 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
             const engine::BodyLoads& lc = per[c];
             r.components.push_back({panels.component_names[c], lc.CN, lc.CA, lc.CY, lc.Cm, lc.Cn, lc.Cl});
           }
+          std::vector<std::string> notes;
+          if (!d.message.empty()) notes.push_back(d.message);
           if (f.vacuum_panels)
-            r.message = fmt::format("{} panels at the vacuum limit Cp = {:.4f}", f.vacuum_panels, vacuum_cp);
+            notes.push_back(fmt::format("{} panels at the vacuum limit Cp = {:.4f}", f.vacuum_panels, vacuum_cp));
+          if (um) {
+            try {
+              std::vector<std::vector<std::complex<double>>> cps;
+              for (std::size_t m = 0; m < motions.size(); ++m) cps.push_back(um->Pressure(f, m).cp);
+              for (std::size_t m = 0; m < motions.size(); ++m) {
+                const engine::ComplexBodyLoads lm = engine::IntegrateComplexLoads(panels, cps[m], ref, include);
+                CaseResult::MotionLoads ml{motions[m].name,
+                                           complex_of(lm, &engine::BodyLoads::CN),
+                                           complex_of(lm, &engine::BodyLoads::CA),
+                                           complex_of(lm, &engine::BodyLoads::CY),
+                                           complex_of(lm, &engine::BodyLoads::Cm),
+                                           complex_of(lm, &engine::BodyLoads::Cn),
+                                           complex_of(lm, &engine::BodyLoads::Cl),
+                                           std::nullopt};
+                if (hinged >= 0) ml.Ch = engine::ComplexHingeMoment(panels, cps[m], hinged, hinge, ref);
+                r.motions.push_back(ml);
+              }
+              r.gaf.assign(motions.size(), std::vector<std::complex<double>>(motions.size()));
+              for (std::size_t i = 0; i < motions.size(); ++i)
+                for (std::size_t j = 0; j < motions.size(); ++j)
+                  r.gaf[i][j] = engine::GeneralizedForce(panels, cps[j], motions[i], ref, include);
+            } catch (const engine::InputError& e) {
+              r.status = "failed";
+              r.message = e.what();
+              r.motions.clear();
+              r.gaf.clear();
+              out.cases.push_back(r);
+              continue;
+            }
+          }
+          r.message = fmt::format("{}", fmt::join(notes, "; "));
           if (options.keep_cp || !options.cp_vtp.empty())
             out.cp_fields.push_back({fmt::format("Cp M={} alpha={} beta={}", mach, alpha_deg, beta_deg), f.cp});
           out.cases.push_back(r);

@@ -15,6 +15,8 @@ nlohmann::json BodyJson(const std::vector<std::pair<std::string, double>>& body)
   return j;
 }
 
+nlohmann::json ComplexJson(std::complex<double> c) { return {{"re", c.real()}, {"im", c.imag()}}; }
+
 std::string BodyLine(const std::vector<std::pair<std::string, double>>& body) {
   std::string s;
   for (const auto& [k, v] : body) s += fmt::format("{}{} = {}", s.empty() ? "" : ", ", k, v);
@@ -120,12 +122,45 @@ nlohmann::json RunResultJson(const RunResult& r) {
         comps[k.name] = {{"CN", k.CN}, {"CA", k.CA}, {"CY", k.CY}, {"Cm", k.Cm}, {"Cn", k.Cn}, {"Cl", k.Cl}};
       row["components"] = comps;
     }
+    if (!c.motions.empty()) {
+      nlohmann::json motions = nlohmann::json::object();
+      std::vector<std::string> names;
+      for (const auto& m : c.motions) {
+        nlohmann::json mj{{"CN", ComplexJson(m.CN)}, {"CA", ComplexJson(m.CA)}, {"CY", ComplexJson(m.CY)},
+                          {"Cm", ComplexJson(m.Cm)}, {"Cn", ComplexJson(m.Cn)}, {"Cl", ComplexJson(m.Cl)}};
+        if (m.Ch) mj["Ch"] = ComplexJson(*m.Ch);
+        motions[m.name] = mj;
+        names.push_back(m.name);
+      }
+      row["motions"] = motions;
+      nlohmann::json re = nlohmann::json::array(), im = nlohmann::json::array();
+      for (const auto& gr : c.gaf) {
+        nlohmann::json rr = nlohmann::json::array(), ri = nlohmann::json::array();
+        for (const auto& q : gr) {
+          rr.push_back(q.real());
+          ri.push_back(q.imag());
+        }
+        re.push_back(rr);
+        im.push_back(ri);
+      }
+      row["gaf"] = {{"modes", names}, {"re", re}, {"im", im}};
+    }
     cases.push_back(row);
   }
   for (const auto& d : r.derivatives) {
     nlohmann::json row{{"mach", d.mach}, {"k", d.k}, {"status", d.status}, {"message", d.message},
                        {"CN_alpha", d.CN_alpha}, {"Cm_alpha", d.Cm_alpha}, {"xcp", d.xcp}};
     if (!d.body.empty()) row["body"] = BodyJson(d.body);
+    if (d.dynamic) {
+      const auto& y = *d.dynamic;
+      row["k_eval"] = y.k_eval;
+      row["CNq_plus_CNalphadot"] = y.CNq_plus_CNalphadot;
+      row["Cmq_plus_Cmalphadot"] = y.Cmq_plus_Cmalphadot;
+      row["CN_alphadot"] = y.CN_alphadot;
+      row["Cm_alphadot"] = y.Cm_alphadot;
+      row["CN_q"] = y.CN_q;
+      row["Cm_q"] = y.Cm_q;
+    }
     derivs.push_back(row);
   }
   return {{"cases", cases},
@@ -163,15 +198,39 @@ std::string RunResultTable(const Job& job, const RunResult& r) {
                        c.Ch ? fmt::format(" {:>9.5f}", *c.Ch) : "", c.status,
                        c.message.empty() ? "" : " (" + c.message + ")");
   }
+  const bool motions = std::any_of(r.cases.begin(), r.cases.end(), [](const CaseResult& c) { return !c.motions.empty(); });
+  if (motions) {
+    out += "\nharmonic loads per unit motion (in-phase + i out-of-phase), about the moment centre\n";
+    out += fmt::format("{:>7} {:>7} {:>6} {:>8} {:>22} {:>22}\n", "mach", "alpha", "k", "motion", "CN", "Cm");
+    for (const auto& c : r.cases)
+      for (const auto& m : c.motions)
+        out += fmt::format("{:>7.3f} {:>7.2f} {:>6.3f} {:>8} {:>10.5f} {:>+10.5f}i {:>10.5f} {:>+10.5f}i\n", c.mach,
+                           c.alpha_deg, c.k, m.name, m.CN.real(), m.CN.imag(), m.Cm.real(), m.Cm.imag());
+  }
   out += "\nderivatives (per radian, about the moment centre)\n";
-  out += fmt::format("{:>7} {:>10} {:>10} {:>8}\n", "mach", "CN_alpha", "Cm_alpha", "xcp");
+  const bool dynamic = std::any_of(r.derivatives.begin(), r.derivatives.end(),
+                                   [](const DerivativeRow& d) { return d.dynamic.has_value(); });
+  out += fmt::format("{:>7} {:>6} {:>10} {:>10} {:>8}{}\n", "mach", "k", "CN_alpha", "Cm_alpha", "xcp",
+                     dynamic ? fmt::format(" {:>10} {:>10} {:>10} {:>10} {:>10} {:>10}", "CNq+CNad", "Cmq+Cmad",
+                                           "CN_ad", "Cm_ad", "CN_q", "Cm_q")
+                             : "");
   for (const auto& d : r.derivatives) {
     if (!d.body.empty()) out += fmt::format("  [{}]", BodyLine(d.body));
-    if (d.status != "ok")
-      out += fmt::format("{:>7.3f}  {}: {}\n", d.mach, d.status, d.message);
-    else
-      out += fmt::format("{:>7.3f} {:>10.5f} {:>10.5f} {:>8.4f}\n", d.mach, d.CN_alpha, d.Cm_alpha, d.xcp);
+    if (d.status != "ok") {
+      out += fmt::format("{:>7.3f} {:>6.3f}  {}: {}\n", d.mach, d.k, d.status, d.message);
+      continue;
+    }
+    std::string dyn;
+    if (d.dynamic) {
+      const auto& y = *d.dynamic;
+      dyn = fmt::format(" {:>10.5f} {:>10.5f} {:>10.5f} {:>10.5f} {:>10.5f} {:>10.5f}", y.CNq_plus_CNalphadot,
+                        y.Cmq_plus_Cmalphadot, y.CN_alphadot, y.Cm_alphadot, y.CN_q, y.Cm_q);
+    }
+    out += fmt::format("{:>7.3f} {:>6.3f} {:>10.5f} {:>10.5f} {:>8.4f}{}{}\n", d.mach, d.k, d.CN_alpha, d.Cm_alpha,
+                       d.xcp, dyn, d.message.empty() ? "" : "  (" + d.message + ")");
   }
+  if (dynamic)
+    out += "  rates per q L_ref/V unless the job sets rate_normalization = \"qL/2V\"; k = 0 rows: the k -> 0 limit\n";
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "hypan/engine/influence_assembly.h"
 
+#include "influence_common.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -11,63 +13,15 @@
 #include "hypan/kernels/supersonic_influence_batch.h"
 
 namespace hypan::engine {
-namespace {
 
 using kernels::Point3;
-
-constexpr double kInv2Pi = 0.5 / std::numbers::pi;
-
-struct PanelGeometry {
-  std::vector<kernels::SupersonicPanelFrame> frames;  // active panels only; others default
-  std::vector<std::array<Point3, 3>> vertices;
-  std::vector<std::array<Eigen::Vector3d, 3>> receivers;  // rows c_i, t1_i, t2_i
-};
-
-Point3 At(const std::array<AlignedDoubles, 3>& soa, std::size_t i) { return {soa[0][i], soa[1][i], soa[2][i]}; }
-Eigen::Vector3d AtE(const std::array<AlignedDoubles, 3>& soa, std::size_t i) {
-  return {soa[0][i], soa[1][i], soa[2][i]};
-}
-
-PanelGeometry Prepare(const Panels& p, std::span<const char> active, double mach, LinearBoundaryCondition bc) {
-  if (active.size() != p.count)
-    throw InputError("active", fmt::format("{} flags for {} panels", active.size(), p.count));
-  if (!(mach > 1)) throw InputError("mach", fmt::format("the supersonic kernel needs M > 1 (got {})", mach));
-  const double B = std::sqrt(mach * mach - 1);
-  PanelGeometry g;
-  g.frames.resize(p.count);
-  g.vertices.resize(p.count);
-  g.receivers.resize(p.count);
-  for (std::size_t j = 0; j < p.count; ++j) {
-    g.vertices[j] = {At(p.v0, j), At(p.v1, j), At(p.v2, j)};
-    const Eigen::Vector3d n = AtE(p.normal, j);
-    g.receivers[j] = {TangencyVector(bc, n, mach), AtE(p.tangent1, j), AtE(p.tangent2, j)};
-    if (!active[j]) continue;
-    const auto& v = g.vertices[j];
-    g.frames[j] = kernels::MakeSupersonicPanelFrame(v[0], v[1], v[2], B);
-    if (g.frames[j].status != kernels::PanelInclination::kSubinclined)
-      throw SuperinclinedError(fmt::format("panel {} is not subinclined at M = {} (1 - M^2 n_x^2 = {:.3g})", j,
-                                           mach, g.frames[j].q),
-                               1.0 / std::max(std::abs(g.frames[j].n.x), 1e-300));
-  }
-  return g;
-}
-
-// Velocity per unit source density of panel j at x; `self`: x is j's own control point, outer side.
-Eigen::Vector3d Velocity(const PanelGeometry& g, std::size_t j, const Point3& x, bool self) {
-  const auto& v = g.vertices[j];
-  const kernels::SupersonicSourceGradient s = kernels::SourceGradient(g.frames[j], v[0], v[1], v[2], x, self ? 1 : 0);
-  return -kInv2Pi * Eigen::Vector3d(s.grad.x, s.grad.y, s.grad.z);
-}
-
-Point3 Mirror(const Point3& x) { return {x.x, -x.y, x.z}; }
-// The image of panel j acting on x is panel j acting on the image of x, reflected back.
-Eigen::Vector3d MirrorVelocity(const PanelGeometry& g, std::size_t j, const Point3& x) {
-  Eigen::Vector3d u = Velocity(g, j, Mirror(x), false);
-  u.y() = -u.y();
-  return u;
-}
-
-}  // namespace
+using influence::At;
+using influence::Mirror;
+using influence::kInv2Pi;
+using influence::PanelGeometry;
+using influence::Prepare;
+using influence::Velocity;
+using influence::MirrorVelocity;
 
 Eigen::Vector3d TangencyVector(LinearBoundaryCondition bc, const Eigen::Vector3d& n, double mach) {
   switch (bc) {
@@ -81,22 +35,21 @@ Eigen::Vector3d TangencyVector(LinearBoundaryCondition bc, const Eigen::Vector3d
   return n;
 }
 
-InfluenceMatrices AssembleSteadyInfluence(const Panels& p, std::span<const char> active, double mach,
-                                          LinearBoundaryCondition bc, DodMethod method) {
-  const PanelGeometry g = Prepare(p, active, mach, bc);
+InfluencePattern BuildInfluencePattern(const Panels& p, std::span<const char> active, double mach,
+                                       DodMethod method) {
   const std::size_t n = p.count;
-
   std::vector<Eigen::Vector3d> points(n);
   for (std::size_t i = 0; i < n; ++i) points[i] = p.Centroid(i);
+  InfluencePattern out;
   const DomainOfDependence dod(p, FreeStream{mach, 0.0, 0.0}, method);
-  const DodResult direct = dod.Query(points);
-  DodResult mirrored;
-  if (p.mirror_y) mirrored = dod.QueryMirrorImages(points);
+  out.direct = dod.Query(points);
+  if (p.mirror_y) out.mirrored = dod.QueryMirrorImages(points);
+  const DodResult& direct = out.direct;
+  const DodResult& mirrored = out.mirrored;
 
   // Pattern: an active row holds the active panels of its cone and of its mirror cone (merged,
   // ascending) and its own diagonal; a passive row only the diagonal.
-  InfluenceMatrices out;
-  SparseRows& A = out.normalwash;
+  SparseRows& A = out.rows;
   A.n = n;
   std::size_t total = direct.panels.size() + mirrored.panels.size() + n;
   A.cols.reserve(total);
@@ -123,6 +76,20 @@ InfluenceMatrices AssembleSteadyInfluence(const Panels& p, std::span<const char>
     A.cols.insert(A.cols.end(), row.begin(), row.end());
     A.offsets.push_back(A.cols.size());
   }
+  return out;
+}
+
+InfluenceMatrices AssembleSteadyInfluence(const Panels& p, std::span<const char> active, double mach,
+                                          LinearBoundaryCondition bc, DodMethod method) {
+  const PanelGeometry g = Prepare(p, active, mach, bc);
+  const std::size_t n = p.count;
+
+  InfluencePattern pat = BuildInfluencePattern(p, active, mach, method);
+  const DodResult& direct = pat.direct;
+  const DodResult& mirrored = pat.mirrored;
+  InfluenceMatrices out;
+  SparseRows& A = out.normalwash;
+  A = std::move(pat.rows);
   A.values.assign(A.cols.size(), 0.0);
   out.tangent1.assign(A.cols.size(), 0.0);
   out.tangent2.assign(A.cols.size(), 0.0);

@@ -87,7 +87,65 @@ int QuadraticRoots(double A, double Bq, double C, double roots[2]) {
 
 struct EdgeResult {
   double F1 = 0, angle_sum = 0;  // angle_sum = Σ_intervals [atan(h l/(aR))]_1^2
+  double Fm1 = 0;                // ∫ R ds over the DoD part (only when asked for)
 };
+
+// Below this |b| the closed form of ∫ R ds divides out a cancellation of order |b|, and
+// quadrature is used instead (EdgeFm1).
+constexpr double kMomentQuadratureMaxB = 1e-2;
+
+
+// ∫ R ds over [s1, s2] by Gauss-Legendre, R^2 = A s^2 + Bq s + C. Each half of the interval is
+// mapped from the root r of R^2 nearest to its outer end when that root is close (s = r ± u^2,
+// R = u sqrt(±(A s + Bq + A r)): smooth in u), which takes the square-root zero at a clipped
+// end, or just beyond an end, exactly.
+double NearSonicFm1(double A, double Bq, double C, double s1, double s2) {
+  static constexpr double x[8] = {0.0950125098376374, 0.2816035507792589, 0.4580167776572274, 0.6178762444026438,
+                                  0.7554044083550030, 0.8656312023878318, 0.9445750230732326, 0.9894009349916499};
+  static constexpr double w[8] = {0.1894506104550685, 0.1826034150449236, 0.1691565193950025, 0.1495959888165767,
+                                  0.1246289712555339, 0.0951585116824928, 0.0622535239386479, 0.0271524594117541};
+  auto gauss = [&](double lo, double hi, const auto& f) {
+    const double c = 0.5 * (lo + hi), r = 0.5 * (hi - lo);
+    double sum = 0;
+    for (int k = 0; k < 8; ++k) sum += w[k] * (f(c - r * x[k]) + f(c + r * x[k]));
+    return sum * r;
+  };
+  double roots[2];
+  const int nr = QuadraticRoots(A, Bq, C, roots);
+  const double mid = 0.5 * (s1 + s2), half = mid - s1;
+  double total = 0;
+  for (int side = 0; side < 2; ++side) {
+    const double outer = side == 0 ? s1 : s2, dir = side == 0 ? 1.0 : -1.0;  // s = r + dir u^2
+    double r = 0;
+    bool found = false;
+    for (int k = 0; k < nr; ++k) {
+      const double d = dir * (outer - roots[k]);  // >= 0: the root lies at or beyond the outer end
+      if (d >= -1e-12 * half && d <= half && (!found || d < dir * (outer - r))) {
+        r = roots[k];
+        found = true;
+      }
+    }
+    if (!found) {
+      total += gauss(std::min(outer, mid), std::max(outer, mid),
+                     [&](double s) { return std::sqrt(std::max((A * s + Bq) * s + C, 0.0)); });
+      continue;
+    }
+    const double ua = std::sqrt(std::max(dir * (outer - r), 0.0)), ub = std::sqrt(std::max(dir * (mid - r), 0.0));
+    total += gauss(ua, ub, [&](double u) {
+      const double s = r + dir * u * u;
+      return 2 * u * u * std::sqrt(std::max(dir * (A * s + Bq + A * r), 0.0));
+    });
+  }
+  return total;
+}
+
+// ∫ R ds over one DoD interval. With b R^2 = g^2 - l^2 and dl/ds = b,
+// d(lR)/ds = 2bR - g^2/R, so ∫ R ds = ([l R] + g^2 F1) / (2b).
+double EdgeFm1(double b, double g2, const EdgeEnd& e1, const EdgeEnd& e2, double F1, double s1, double s2, double A,
+               double Bq, double C) {
+  if (std::abs(b) >= kMomentQuadratureMaxB) return (e2.l * e2.R - e1.l * e1.R + g2 * F1) / (2 * b);
+  return NearSonicFm1(A, Bq, C, s1, s2);
+}
 
 // Below this |b| the roots of R^2 come from the polynomial in s, above it from l = ±g.
 constexpr double kLFormMinB = 1e-3;
@@ -102,7 +160,7 @@ constexpr double kLFormMinB = 1e-3;
 // Vertex values of R^2 are taken directly (ξ^2 - η^2 - h^2 at the vertex), the same number for
 // both edges that share it.
 EdgeResult IntegrateEdge(const LocalPoint2& d1, const LocalPoint2& d2, double h, double& a_out, double& b_out,
-                         LocalPoint2& nu_out) {
+                         LocalPoint2& nu_out, bool r_moment) {
   EdgeResult out;
   const double dx = d2.xi - d1.xi, dy = d2.eta - d1.eta, L = std::hypot(dx, dy);
   const double tx = dx / L, ty = dy / L;
@@ -161,7 +219,9 @@ EdgeResult IntegrateEdge(const LocalPoint2& d1, const LocalPoint2& d2, double h,
     const double mid = 0.5 * (s[k] + s[k + 1]);
     if (!(xi(mid) < 0 && R2(mid) > 0)) continue;
     const EdgeEnd e1 = end_at(k), e2 = end_at(k + 1);
-    out.F1 += EdgeF1(b, e1, e2, s[k + 1] - s[k]);
+    const double f1 = EdgeF1(b, e1, e2, s[k + 1] - s[k]);
+    out.F1 += f1;
+    if (r_moment) out.Fm1 += EdgeFm1(b, g2, e1, e2, f1, s[k], s[k + 1], A, Bq, C);
     if (h != 0 && a != 0) out.angle_sum += EdgeAngle(h, a, e2) - EdgeAngle(h, a, e1);
   }
   return out;
@@ -175,17 +235,18 @@ using vec::Sub;
 
 }  // namespace
 
-LocalTriangleIntegrals IntegrateLocalTriangle(const std::array<LocalPoint2, 3>& v, double h) {
+LocalTriangleIntegrals IntegrateLocalTriangle(const std::array<LocalPoint2, 3>& v, double h, bool r_moments) {
   LocalTriangleIntegrals out;
   const double area2 =
       (v[1].xi - v[0].xi) * (v[2].eta - v[0].eta) - (v[1].eta - v[0].eta) * (v[2].xi - v[0].xi);
   if (area2 == 0) return out;
   if (area2 < 0) {
     // Clockwise: integrate (v0, v2, v1); its edges 2, 1, 0 are our edges 0, 1, 2 reversed.
-    const LocalTriangleIntegrals r = IntegrateLocalTriangle({v[0], v[2], v[1]}, h);
+    const LocalTriangleIntegrals r = IntegrateLocalTriangle({v[0], v[2], v[1]}, h, r_moments);
     out = r;
     for (int i = 0; i < 3; ++i) {
       out.F1[i] = r.F1[2 - i];
+      out.Fm1[i] = r.Fm1[2 - i];
       out.a[i] = r.a[2 - i];
       out.b[i] = r.b[2 - i];
       out.nu[i] = r.nu[2 - i];
@@ -194,14 +255,20 @@ LocalTriangleIntegrals IntegrateLocalTriangle(const std::array<LocalPoint2, 3>& 
   }
   double angle_sum = 0;
   for (int i = 0; i < 3; ++i) {
-    const EdgeResult e = IntegrateEdge(v[i], v[(i + 1) % 3], h, out.a[i], out.b[i], out.nu[i]);
+    const EdgeResult e = IntegrateEdge(v[i], v[(i + 1) % 3], h, out.a[i], out.b[i], out.nu[i], r_moments);
     out.F1[i] = e.F1;
+    out.Fm1[i] = e.Fm1;
     angle_sum += e.angle_sum;
     // a F1 -> 0 as a -> 0 (F1 grows only like ln(1/|a|)); avoid 0 * inf when a == 0 exactly.
     if (out.a[i] != 0) out.H1 += out.a[i] * e.F1;
   }
   out.hH3 = h != 0 ? -angle_sum : 0.0;
   out.H1 += h * out.hH3;
+  if (r_moments) {  // divergence identity with m = 1: 3 H_-1 + h^2 H1 = Σ a Fm1
+    double sum = 0;
+    for (int i = 0; i < 3; ++i) sum += out.a[i] * out.Fm1[i];
+    out.Hm1 = (sum - h * h * out.H1) / 3;
+  }
   return out;
 }
 
@@ -279,18 +346,22 @@ SupersonicSourceGradient SourceGradient(const SupersonicPanelFrame& f, const Poi
   LocalPosition loc = ToLocal(f, a, b, c, p);
   if (side != 0) loc.h = 0;
   const LocalTriangleIntegrals li = IntegrateLocalTriangle(loc.v, loc.h);
+  out.hH3 = side != 0 ? -std::numbers::pi * side : li.hH3;
+  out.grad = SourceGradientFromEdges(f, li, out.hH3);
+  return out;
+}
+
+Point3 SourceGradientFromEdges(const SupersonicPanelFrame& f, const LocalTriangleIntegrals& li, double hH3) {
   double A_xi = 0, A_eta = 0;
   for (int i = 0; i < 3; ++i) {
     if (li.F1[i] == 0) continue;  // also keeps 0 * inf out for edges parallel to an axis
     A_xi += li.nu[i].xi * li.F1[i];
     A_eta += li.nu[i].eta * li.F1[i];
   }
-  out.hH3 = side != 0 ? -std::numbers::pi * side : li.hH3;
-  const double hs = out.hH3 * f.B / std::sqrt(f.q);
+  const double hs = hH3 * f.B / std::sqrt(f.q);
   const Point3 ge1 = vec::G(f.e1, f.B), ge2 = vec::G(f.e2, f.B);
-  out.grad = {f.J * (-A_xi * ge1.x + A_eta * ge2.x + hs * f.n.x), f.J * (-A_xi * ge1.y + A_eta * ge2.y + hs * f.n.y),
-              f.J * (-A_xi * ge1.z + A_eta * ge2.z + hs * f.n.z)};
-  return out;
+  return {f.J * (-A_xi * ge1.x + A_eta * ge2.x + hs * f.n.x), f.J * (-A_xi * ge1.y + A_eta * ge2.y + hs * f.n.y),
+          f.J * (-A_xi * ge1.z + A_eta * ge2.z + hs * f.n.z)};
 }
 
 }  // namespace hypan::kernels

@@ -244,6 +244,70 @@ class Cli(unittest.TestCase):
             bad.write_text("not hdf5")
             self.assertEqual(run("inspect", str(bad)).returncode, 2)
 
+    def test_harmonic_job_json_hdf5_and_mode_files(self):
+        import h5py
+        body = ('[body]\nkind = "bent-nose"\nnose_length = 3\ndiameter = 1\ncylinder_length = 3\n'
+                'nose_deflection_deg = 2\naxial_panels = 12\ncircumferential_panels = 12\n')
+        with tempfile.TemporaryDirectory() as d:
+            # A mode file: the rigid pitch about x = 3 given at the vertices of the mesh (vertex order
+            # of `hypan mesh -o`), which must reproduce the rigid pitch's loads.
+            job = Path(d) / "j.toml"
+            job.write_text(body + '[flow]\nmach = 2\n')
+            vtp = Path(d) / "m.vtp"
+            self.assertEqual(run("mesh", str(job), "-o", str(vtp)).returncode, 0)
+            pts = ET.parse(vtp).getroot().find(".//Points/DataArray").text.split()
+            xyz = [tuple(map(float, pts[i:i + 3])) for i in range(0, len(pts), 3)]
+            with open(Path(d) / "pitch.csv", "w") as f:
+                f.write("vertex,dx,dy,dz\n")
+                for i, (x, y, z) in enumerate(xyz):
+                    f.write(f"{i},{z:.17g},0,{-(x - 3.0):.17g}\n")
+            job.write_text(body + '[flow]\nmach = 2\nalpha_deg = [0, 2]\nk = [0, 0.2]\n'
+                           '[reference]\nmoment_center = [3, 0, 0]\n'
+                           '[motion]\nrigid = ["pitch", "plunge"]\nmodes = [{name = "vpitch", file = "pitch.csv"}]\n')
+            out = Path(d) / "r.h5"
+            p = run("run", str(job), "--json", "--out", str(out), "--quiet")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            j = json.loads(p.stdout)
+            k0, k1 = [r for r in j["derivatives"]]
+            for r in (k0, k1):
+                for key in ["CNq_plus_CNalphadot", "Cmq_plus_Cmalphadot", "CN_alphadot", "Cm_alphadot", "CN_q",
+                            "Cm_q", "k_eval"]:
+                    self.assertIn(key, r)
+                self.assertAlmostEqual(r["CN_q"] + r["CN_alphadot"], r["CNq_plus_CNalphadot"], places=12)
+            self.assertEqual(k0["k_eval"], 0.001)
+            self.assertEqual(k1["k_eval"], 0.2)
+            self.assertNotIn("motions", j["cases"][0])  # k = 0: no oscillation loads
+            c = j["cases"][2]
+            self.assertEqual(c["k"], 0.2)
+            for m in ["pitch", "plunge", "vpitch"]:
+                for key in ["CN", "CA", "CY", "Cm", "Cn", "Cl", "Ch"]:
+                    self.assertEqual(sorted(c["motions"][m][key]), ["im", "re"])
+            for key in ["CN", "Cm", "Ch"]:
+                for part in ["re", "im"]:
+                    self.assertAlmostEqual(c["motions"]["vpitch"][key][part], c["motions"]["pitch"][key][part], places=9)
+            self.assertEqual(c["gaf"]["modes"], ["pitch", "plunge", "vpitch"])
+            self.assertAlmostEqual(c["gaf"]["re"][1][0], c["motions"]["pitch"]["CN"]["re"], places=12)
+            self.assertAlmostEqual(c["gaf"]["im"][0][0], c["motions"]["pitch"]["Cm"]["im"], places=12)
+            with h5py.File(out) as f:
+                self.assertIn("CN_q", f["derivatives"].dtype.names)
+                motions = f["motions"][...]
+                self.assertEqual(len(motions), 2 * 3)  # the two k = 0.2 cases, three motions each
+                row = [r for r in motions if r["case"] == 2 and r["motion"] == b"pitch"][0]
+                self.assertEqual(row["CN_re"], c["motions"]["pitch"]["CN"]["re"])
+                self.assertEqual(row["Ch_im"], c["motions"]["pitch"]["Ch"]["im"])
+                self.assertEqual(len(f["gaf"]), 2 * 9)
+            # A bad mode file stops the job with its file and line (exit 2).
+            (Path(d) / "pitch.csv").write_text("vertex,dx,dy,dz\n0,1,2\n")
+            p = run("run", str(job))
+            self.assertEqual(p.returncode, 2)
+            self.assertIn("pitch.csv:2", p.stderr)
+            # Yaw on a half body is refused per Mach/k row, with the reason.
+            job.write_text(body.replace("cylinder_length = 3\n", "cylinder_length = 3\nsymmetry = \"half\"\n") +
+                           '[flow]\nmach = 2\nk = 0.1\n[motion]\nrigid = ["yaw"]\n')
+            p = run("run", str(job), "--json")
+            self.assertEqual(p.returncode, 4, p.stderr)
+            self.assertIn("symmetric", json.loads(p.stdout)["derivatives"][0]["message"])
+
     def test_killed_run_resumes_to_the_same_file(self):
         import h5py
         import signal

@@ -14,4 +14,15 @@ inline engine::BodySpec OgiveCylinder(double nose_length, double diameter, doubl
   return s;
 }
 
+// A sharp cone of unit length, paneled axial x circumferential (half: y >= 0, mirrored).
+inline engine::BodySpec Cone(double half_angle_deg, int axial, int circumferential, bool half = false) {
+  engine::BodySpec s;
+  s.kind = "cone";
+  s.half_angle_deg = half_angle_deg;
+  s.axial_panels = axial;
+  s.circumferential_panels = circumferential;
+  s.half_body = half;
+  return s;
+}
+
 }  // namespace hypan::testing_support

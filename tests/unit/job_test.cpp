@@ -76,7 +76,23 @@ TEST(Job, OtherValidationErrors) {
   EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n").find("[flow]"), std::string::npos);
   EXPECT_NE(ErrorOf("[body]\nkind = \"cones\"\nhalf_angle_deg = 5\n[flow]\nmach = 2\n").find("did you mean \"cone\""),
             std::string::npos);
-  EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n[flow]\nmach = 2\nk = 0.1\n").find("steady"), std::string::npos);
+  // The cone models are steady; the panel model takes k > 0 and [motion].
+  EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n[flow]\nmach = 2\nk = 0.1\n[method]\nmodel = \"cone-exact\"\n")
+                .find("steady"),
+            std::string::npos);
+  EXPECT_EQ(ErrorOf("[body]\nhalf_angle_deg = 5\n[flow]\nmach = 2\nk = 0.1\n"), "");
+  EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n[flow]\nmach = 2\nk = -1\n").find("[0, 50]"), std::string::npos);
+  EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n[flow]\nmach = 2\n[motion]\nrigid = [\"roll\"]\n").find("job.toml:6:"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n[flow]\nmach = 2\n[motion]\nrigid = []\n").find("no motion"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n[flow]\nmach = 2\n[motion]\nmodes = [{name = \"b\", file = \"nope.csv\"}]\n")
+                .find("not found"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n[flow]\nmach = 2\n[motion]\nrate_normalization = \"qL\"\n").find("qL/2V"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n[flow]\nmach = 2\n[method]\nharmonic_max_level = 9\n").find("[0, 8]"),
+            std::string::npos);
   EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n[flow]\nmach = 2\n[method]\nmodel = \"x\"\n").find("unknown model"),
             std::string::npos);
   EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n[flow]\nmach = {start = 2, stop = 3}\n").find("step"),

@@ -45,3 +45,28 @@ TEST(PressureRules, VacuumLimitIsEnforcedAndFlagged) {
 
 }  // namespace
 }  // namespace hypan::kernels
+
+namespace hypan::kernels {
+namespace {
+
+// ∂Cp/∂φ_t: the isentropic rule's derivative of (2/γM²)([1 + (γ-1)/2 M²(1 - |V|² - 2φ_t)]^{γ/(γ-1)} - 1)
+// by central differences; the second-order rule matches it to first order in u; vacuum gives 0.
+TEST(PressureRules, TimeDerivativeMatchesTheUnsteadyBernoulliEquation) {
+  const double M = 2.5, g = 1.4;
+  for (double u : {-0.05, 0.0, 0.03}) {
+    const double v = 0.04, w = -0.02, h = 1e-6;
+    auto cp = [&](double phit) {
+      const double base = 1 + 0.5 * (g - 1) * M * M * (1 - ((1 + u) * (1 + u) + v * v + w * w) - 2 * phit);
+      return 2 / (g * M * M) * (std::pow(base, g / (g - 1)) - 1);
+    };
+    const double fd = (cp(h) - cp(-h)) / (2 * h);
+    EXPECT_NEAR(PressureTimeDerivative(PressureRule::kIsentropic, u, v, w, M, g), fd, 1e-8);
+    EXPECT_NEAR(PressureTimeDerivative(PressureRule::kSecondOrder, u, 0, 0, M, g),
+                PressureTimeDerivative(PressureRule::kIsentropic, u, 0, 0, M, g), 20 * u * u + 1e-12);
+  }
+  EXPECT_EQ(PressureTimeDerivative(PressureRule::kLinear, 0.1, 0, 0, M, g), -2.0);
+  EXPECT_EQ(PressureTimeDerivative(PressureRule::kIsentropic, 2.0, 0, 0, M, g), 0.0);  // vacuum
+}
+
+}  // namespace
+}  // namespace hypan::kernels

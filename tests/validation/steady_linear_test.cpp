@@ -23,13 +23,7 @@ using kernels::PressureRule;
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 Panels ConePanels(double half_angle_deg, int axial, int circumferential, bool half = false) {
-  BodySpec s;
-  s.kind = "cone";
-  s.half_angle_deg = half_angle_deg;
-  s.axial_panels = axial;
-  s.circumferential_panels = circumferential;
-  s.half_body = half;
-  return MakePanels(MakeBody(s));
+  return MakePanels(MakeBody(testing_support::Cone(half_angle_deg, axial, circumferential, half)));
 }
 
 Panels OgivePanels(int axial, int circumferential, bool half = false) {

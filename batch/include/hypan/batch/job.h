@@ -40,6 +40,23 @@ struct MethodSpec {
   // Loads on the base component: none (forebody only), the vacuum limit, or a given Cp.
   BasePressure base_pressure = BasePressure::kNone;
   double base_cp = 0;
+  double harmonic_tolerance = 1e-4;  // the harmonic kernel's expansion tolerance
+  int harmonic_max_level = 4;        // its subdivision limit (4^level sub-triangles)
+};
+
+// The harmonic problem ([motion]; docs/unsteady-linear.md). Active when any k > 0 or [motion]
+// is present.
+struct ModeSpec {
+  std::string name;
+  std::string file;  // displacements at the mesh vertices (CSV or Nastran eigenvector table)
+};
+struct MotionSpec {
+  bool present = false;                               // a [motion] table was given
+  std::optional<double> pivot;                        // x of the pitch/yaw axis; empty: the moment centre's
+  std::vector<std::string> rigid{"pitch", "plunge"};  // of pitch, plunge, yaw, side
+  std::vector<ModeSpec> modes;
+  double rate_factor = 1.0;  // 1: rates per q L/V; 2: per q L/2V ("rate_normalization")
+  std::string rate_normalization = "qL/V";
 };
 
 struct OutputSpec {
@@ -67,7 +84,10 @@ struct Job {
   FlowSpec flow;
   ReferenceSpec reference;
   MethodSpec method;
+  MotionSpec motion;
   OutputSpec output;
+  // The harmonic problem is solved (panel models): some k > 0, or a [motion] table.
+  bool Unsteady() const;
 };
 
 // kRun: everything `hypan run` needs ([flow], a model that fits the body). kGeometry: only

@@ -1,6 +1,7 @@
 #pragma once
 // What `hypan run` produces, whatever the model: one row per case, one derivatives row per
 // (mach, k), and optionally the panel pressures of every case.
+#include <complex>
 #include <optional>
 #include <string>
 #include <utility>
@@ -24,6 +25,18 @@ struct CaseResult {
   };
   std::vector<ComponentLoads> components;
   std::vector<std::pair<std::string, double>> body;  // the swept [body] parameters of this case
+  // The harmonic problem (k > 0): complex loads per unit generalized coordinate of each motion
+  // (pitch θ [rad], plunge ζ = Z/L_ref, yaw ψ [rad], side η = Y/L_ref, modes per their units),
+  // about the mean flow of this case; moments about the moment centre.
+  struct MotionLoads {
+    std::string name;
+    std::complex<double> CN, CA, CY, Cm, Cn, Cl;
+    std::optional<std::complex<double>> Ch;
+  };
+  std::vector<MotionLoads> motions;
+  // Generalized aerodynamic forces Q_ij (row i: the mode doing work, column j: the motion whose
+  // pressure acts), on q∞ S_ref L_ref, over `motions` in order.
+  std::vector<std::vector<std::complex<double>>> gaf;
   // With a body sweep: this body's S_ref and L_ref ("base" and "body" resolve per body).
   double reference_area = 0, reference_length = 0;
 };
@@ -35,6 +48,14 @@ struct DerivativeRow {
   std::string message;
   double CN_alpha = 0, Cm_alpha = 0, xcp = 0;
   std::vector<std::pair<std::string, double>> body;  // the swept [body] parameters of this row
+  // Dynamic derivatives from pitch and plunge about the pivot at this k (k = 0: the k -> 0 limit,
+  // evaluated at k_eval), at alpha = beta = 0; rates per q L_ref/V (or per q L_ref/2V, see
+  // rate_normalization). Present when the job solves pitch and plunge.
+  struct Dynamic {
+    double k_eval = 0;
+    double CNq_plus_CNalphadot = 0, Cmq_plus_Cmalphadot = 0, CN_alphadot = 0, Cm_alphadot = 0, CN_q = 0, Cm_q = 0;
+  };
+  std::optional<Dynamic> dynamic;
 };
 
 // Panel pressure coefficients of one case (panel models only), in the mesh's panel order.

@@ -32,6 +32,16 @@ struct InfluenceMatrices {
 // classical slender form); the same variants as the closed-form cone (cone_linear.h).
 Eigen::Vector3d TangencyVector(LinearBoundaryCondition bc, const Eigen::Vector3d& n, double mach);
 
+// The sparse pattern shared by the steady and harmonic assemblies (values left empty), and the
+// domain-of-dependence lists it was built from (mirrored: the cones of the mirror images of the
+// control points, for a half body).
+struct InfluencePattern {
+  SparseRows rows;
+  DodResult direct, mirrored;
+};
+InfluencePattern BuildInfluencePattern(const Panels& panels, std::span<const char> active, double mach,
+                                       DodMethod method);
+
 // `active[j]` == 0 marks panels without singularities or control points (the base): their rows
 // hold a unit diagonal only, their columns nothing. Throws SuperinclinedError if an active
 // panel is not subinclined at this Mach number (the caller normally checks first).

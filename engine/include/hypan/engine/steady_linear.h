@@ -64,6 +64,7 @@ class SteadyLinearModel {
 
   double mach() const { return mach_; }
   const Panels& panels() const { return *panels_; }
+  const SteadyLinearOptions& options() const { return options_; }
   const std::vector<char>& active() const { return active_; }
   const SteadyLinearStatistics& statistics() const { return stats_; }
   // Source densities (per U) of the basis problems: thickness (k = 0) and unit free-stream

@@ -83,4 +83,25 @@ inline PressureGradient PressureCoefficientGradient(PressureRule rule, double u,
   return g;
 }
 
+// ∂Cp/∂(φ_t/U) (φ_t per unit length over U: the time term of the unsteady Bernoulli equation,
+// entering the rules as |V|² + 2φ_t), at the perturbation (u, v, w); 0 at the vacuum limit.
+// Isentropic: 2 dCp/d|V|²; second-order (the isentropic rule to second order,
+// Cp = -2(u + φ_t) - |v|² + M²(u + φ_t)²): -2 + 2M²u; linear and slender-body: -2.
+inline double PressureTimeDerivative(PressureRule rule, double u, double v, double w, double mach, double gamma) {
+  if (PressureCoefficient(rule, u, v, w, mach, gamma).vacuum_limited) return 0;
+  switch (rule) {
+    case PressureRule::kLinear:
+    case PressureRule::kSlenderBody:
+      return -2;
+    case PressureRule::kSecondOrder:
+      return -2 + 2 * mach * mach * u;
+    case PressureRule::kIsentropic: {
+      const double speed2 = (1 + u) * (1 + u) + v * v + w * w;
+      const double base = 1 + 0.5 * (gamma - 1) * mach * mach * (1 - speed2);
+      return -2 * std::pow(base, 1 / (gamma - 1));
+    }
+  }
+  return -2;
+}
+
 }  // namespace hypan::kernels

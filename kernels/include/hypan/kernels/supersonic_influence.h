@@ -52,12 +52,18 @@ struct LocalTriangleIntegrals {
   std::array<double, 3> a{};   // signed distance to edge i's line, > 0 when P's projection is inside
   std::array<double, 3> b{};   // edge parameter ν_ξ^2 - ν_η^2: > 0 supersonic, < 0 subsonic edge
   std::array<LocalPoint2, 3> nu{};  // outward unit normal of edge i in (ξ, η)
+  // With r_moments only (the harmonic kernel's expansion, harmonic_influence.h):
+  std::array<double, 3> Fm1{};  // ∫ R ds over the DoD part of edge i
+  double Hm1 = 0;               // ∫∫_{DoD} R dξ dη = (Σ a_i Fm1_i - h^2 H1) / 3
 };
 // Satisfies H1 = Σ a_i F1_i + h·hH3 by construction (method.md §2.4 with k = 1).
 // In-plane derivatives: translating the triangle by δ along a unit in-plane direction e (P and
 // its cone fixed) changes H1 by δ Σ_i (ν_i·e) F1_i — the cone is fixed, so only the edges move,
 // and 1/R is integrable along them.
-LocalTriangleIntegrals IntegrateLocalTriangle(const std::array<LocalPoint2, 3>& v, double h);
+// With r_moments also the R-moments Fm1 and Hm1 (the first moments follow from them:
+// ∫∫ ξ/R = Σ ν_ξ Fm1 and ∫∫ η/R = -Σ ν_η Fm1, since ∂R/∂ξ = ξ/R, ∂R/∂η = -η/R and R = 0 on the
+// cone).
+LocalTriangleIntegrals IntegrateLocalTriangle(const std::array<LocalPoint2, 3>& v, double h, bool r_moments = false);
 
 struct SupersonicPanelFrame {
   PanelInclination status = PanelInclination::kDegenerate;
@@ -99,5 +105,8 @@ struct SupersonicSourceGradient {
 };
 SupersonicSourceGradient SourceGradient(const SupersonicPanelFrame& frame, const Point3& a, const Point3& b,
                                         const Point3& c, const Point3& p, int side = 0);
+
+// The gradient formula above from the local integrals of P's position and the hH3 to use.
+Point3 SourceGradientFromEdges(const SupersonicPanelFrame& frame, const LocalTriangleIntegrals& li, double hH3);
 
 }  // namespace hypan::kernels

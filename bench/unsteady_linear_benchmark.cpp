@@ -1,0 +1,75 @@
+// The harmonic linear panel method on the 4,032-panel tangent-ogive-cylinder of the steady
+// benchmark: one (M, k) case (harmonic assembly, factorization, pitch and plunge solves,
+// pressures and loads; the steady model it linearises about is built outside the timing) and
+// one more mode on an existing factorization.
+#include <benchmark/benchmark.h>
+
+#include "hypan/engine/bodies.h"
+#include "hypan/engine/loads.h"
+#include "hypan/engine/panels.h"
+#include "hypan/engine/steady_linear.h"
+#include "hypan/engine/unsteady_linear.h"
+#include "hypan/engine/unsteady_loads.h"
+#include "support/test_bodies.h"
+
+namespace {
+
+using namespace hypan::engine;
+
+Panels Ogive() {
+  BodySpec s = hypan::testing_support::OgiveCylinder(3.0, 1.0, 7.0);
+  s.axial_panels = 63;
+  s.circumferential_panels = 32;
+  return MakePanels(MakeBody(s));
+}
+
+// Args: Mach x 10, k x 100.
+void BM_UnsteadyCase(benchmark::State& state) {
+  const Panels p = Ogive();
+  const double mach = state.range(0) / 10.0, k = state.range(1) / 100.0;
+  const SteadyLinearModel steady(p, mach);
+  const SteadySurfaceFlow f = steady.Solve(0, 0);
+  LoadReference ref;
+  ref.length = 10.0;
+  const auto include = ForebodyComponents(p, false);
+  const MotionField pitch = PitchMotion(p, 5.0, 10.0), plunge = PlungeMotion(p, 10.0);
+  std::size_t triangles = 0, pairs = 0;
+  for (auto _ : state) {
+    UnsteadyLinearModel model(steady, k, 10.0);
+    for (const MotionField* m : {&pitch, &plunge}) {
+      const std::size_t i = model.AddMotion(*m);
+      benchmark::DoNotOptimize(IntegrateComplexLoads(p, model.Pressure(f, i).cp, ref, include));
+    }
+    triangles = model.statistics().triangles;
+    pairs = model.statistics().pairs;
+  }
+  state.counters["panels"] = static_cast<double>(p.count);
+  state.counters["pairs"] = static_cast<double>(pairs);
+  state.counters["subtriangles_per_pair"] = static_cast<double>(triangles) / static_cast<double>(pairs);
+}
+BENCHMARK(BM_UnsteadyCase)
+    ->ArgNames({"Mx10", "kx100"})
+    ->Args({30, 50})
+    ->Args({15, 100})
+    ->Args({15, 200})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+void BM_UnsteadyFurtherMode(benchmark::State& state) {
+  const Panels p = Ogive();
+  const SteadyLinearModel steady(p, 3.0);
+  const SteadySurfaceFlow f = steady.Solve(0, 0);
+  UnsteadyLinearModel model(steady, 0.5, 10.0);
+  const MotionField pitch = PitchMotion(p, 5.0, 10.0);
+  LoadReference ref;
+  const auto include = ForebodyComponents(p, false);
+  for (auto _ : state) {
+    const std::size_t i = model.AddMotion(pitch);
+    benchmark::DoNotOptimize(IntegrateComplexLoads(p, model.Pressure(f, i).cp, ref, include));
+  }
+  state.counters["panels"] = static_cast<double>(p.count);
+}
+BENCHMARK(BM_UnsteadyFurtherMode)->Unit(benchmark::kMillisecond);
+
+}  // namespace
