@@ -72,4 +72,39 @@ void BM_UnsteadyFurtherMode(benchmark::State& state) {
 }
 BENCHMARK(BM_UnsteadyFurtherMode)->Unit(benchmark::kMillisecond);
 
+// The M 3, k 0.5 model with the weights of the six loads and of three modes' generalized forces.
+struct FunctionalSetup {
+  Panels p = Ogive();
+  SteadyLinearModel steady{p, 3.0};
+  SteadySurfaceFlow f = steady.Solve(0, 0);
+  UnsteadyLinearModel model{steady, 0.5, 10.0};
+  std::vector<MotionField> modes{PitchMotion(p, 5.0, 10.0), PlungeMotion(p, 10.0), PitchMotion(p, 2.0, 10.0)};
+  std::vector<std::vector<double>> weights;
+  FunctionalSetup() {
+    LoadReference ref;
+    ref.length = 10.0;
+    const auto include = ForebodyComponents(p, false);
+    weights = LoadWeights(p, ref, include);
+    for (const MotionField& m : modes) weights.push_back(GeneralizedForceWeights(p, m, ref, include));
+  }
+};
+
+// A further mode through the adjoint functionals: its six loads and its generalized forces on
+// three modes (the functionals prepared once, outside the timing).
+void BM_UnsteadyFurtherModeLoads(benchmark::State& state) {
+  const FunctionalSetup s;
+  const PressureFunctionals fun = s.model.Functionals(s.f, s.weights);
+  for (auto _ : state) benchmark::DoNotOptimize(fun.Evaluate(s.modes.back()));
+  state.counters["panels"] = static_cast<double>(s.p.count);
+  state.counters["functionals"] = static_cast<double>(fun.size());
+}
+BENCHMARK(BM_UnsteadyFurtherModeLoads)->Unit(benchmark::kMicrosecond);
+
+// Preparing those nine functionals (one pass over the pairs and one transposed solve).
+void BM_UnsteadyFunctionals(benchmark::State& state) {
+  const FunctionalSetup s;
+  for (auto _ : state) benchmark::DoNotOptimize(s.model.Functionals(s.f, s.weights));
+}
+BENCHMARK(BM_UnsteadyFunctionals)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+
 }  // namespace

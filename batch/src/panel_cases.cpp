@@ -4,6 +4,7 @@
 #include <cmath>
 #include <complex>
 #include <memory>
+#include <set>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -109,6 +110,7 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
   const Eigen::Vector3d hinge{job.body.hinge_x >= 0 ? job.body.hinge_x : job.body.nose_length, 0, 0};
 
   const bool unsteady = job.Unsteady();
+  std::vector<CpField> motion_cp;  // harmonic panel Cp for the .vtp (not in /cp: one row per case there)
   const std::vector<engine::MotionField> motions =
       unsteady ? JobMotions(job, surface.mesh, panels, ref) : std::vector<engine::MotionField>{};
   const int pitch = MotionIndex(motions, "pitch"), plunge = MotionIndex(motions, "plunge");
@@ -262,6 +264,22 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
             try {
               std::vector<std::vector<std::complex<double>>> cps;
               for (std::size_t m = 0; m < motions.size(); ++m) cps.push_back(um->Pressure(f, m).cp);
+              if (!options.cp_vtp.empty()) {  // in-phase and out-of-phase panel Cp of each motion
+                for (std::size_t m = 0; m < motions.size(); ++m) {
+                  CpField re{fmt::format("Cp_re {} M={} k={} alpha={} beta={}", motions[m].name, mach, k, alpha_deg,
+                                         beta_deg),
+                             {}},
+                      im{fmt::format("Cp_im {} M={} k={} alpha={} beta={}", motions[m].name, mach, k, alpha_deg,
+                                     beta_deg),
+                         {}};
+                  for (const std::complex<double>& c : cps[m]) {
+                    re.cp.push_back(c.real());
+                    im.cp.push_back(c.imag());
+                  }
+                  motion_cp.push_back(std::move(re));
+                  motion_cp.push_back(std::move(im));
+                }
+              }
               for (std::size_t m = 0; m < motions.size(); ++m) {
                 const engine::ComplexBodyLoads lm = engine::IntegrateComplexLoads(panels, cps[m], ref, include);
                 CaseResult::MotionLoads ml{motions[m].name,
@@ -301,7 +319,10 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
   }
   if (!options.cp_vtp.empty()) {
     std::vector<CellArray> arrays;
-    for (const auto& f : out.cp_fields) arrays.push_back({f.name, &f.cp});
+    std::set<std::string> names;  // the steady Cp of a (M, α, β) repeats for every k: once
+    for (const auto& f : out.cp_fields)
+      if (names.insert(f.name).second) arrays.push_back({f.name, &f.cp});
+    for (const auto& f : motion_cp) arrays.push_back({f.name, &f.cp});
     WriteVtp(surface.mesh, options.cp_vtp, arrays);
     if (options.log) options.log(fmt::format("wrote the Cp of {} cases to {}", arrays.size(), options.cp_vtp));
     if (!options.keep_cp) out.cp_fields.clear();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
 #include <utility>
 
@@ -16,7 +17,8 @@ namespace {
 // stack (a mesh can chain 100k panels, far past any thread's stack). Components are numbered in
 // completion order: Tarjan completes a component only after every component it reaches, so the
 // numbering is already a dependency order for forward substitution.
-std::vector<int> TarjanComponents(const SparseRows& g, int& count) {
+template <class Scalar>
+std::vector<int> TarjanComponents(const SparseRowsT<Scalar>& g, int& count) {
   const int n = static_cast<int>(g.n);
   std::vector<int> index(g.n, -1), low(g.n, 0), comp(g.n, -1), stack;
   std::vector<std::pair<int, std::size_t>> call;  // node, next edge to follow
@@ -62,7 +64,8 @@ void Require(bool ok, const std::string& message) {
 
 }  // namespace
 
-void ValidateSparseRows(const SparseRows& a) {
+template <class Scalar>
+void ValidateSparseRows(const SparseRowsT<Scalar>& a) {
   Require(a.n <= static_cast<std::size_t>(std::numeric_limits<int>::max()), "matrix too large");
   Require(a.offsets.size() == a.n + 1, fmt::format("{} row offsets for n = {}", a.offsets.size(), a.n));
   Require(a.offsets.front() == 0 && a.offsets.back() == a.cols.size(), "offsets do not span the columns");
@@ -112,11 +115,13 @@ Eigen::VectorXd SolveDense(const SparseRows& a, const Eigen::VectorXd& rhs) {
   return SolveDense(a, Eigen::MatrixXd(rhs)).col(0);
 }
 
-bool BlockTriangularSolver::SamePattern(const SparseRows& a) const {
+template <class Scalar>
+bool BlockTriangularSolverT<Scalar>::SamePattern(const SparseRowsT<Scalar>& a) const {
   return stats_.analyses > 0 && a.n == stats_.n && a.offsets == pattern_offsets_ && a.cols == pattern_cols_;
 }
 
-void BlockTriangularSolver::Analyze(const SparseRows& pattern) {
+template <class Scalar>
+void BlockTriangularSolverT<Scalar>::Analyze(const SparseRowsT<Scalar>& pattern) {
   ValidateSparseRows(pattern);
   factored_ = false;
   pattern_offsets_ = pattern.offsets;
@@ -127,7 +132,8 @@ void BlockTriangularSolver::Analyze(const SparseRows& pattern) {
   ++stats_.analyses;
 }
 
-void BlockTriangularSolver::IndexCouplings(const SparseRows& pattern) {
+template <class Scalar>
+void BlockTriangularSolverT<Scalar>::IndexCouplings(const SparseRowsT<Scalar>& pattern) {
   // The entries of each row outside its own block, as runs of consecutive columns: a Mach cone
   // takes whole arcs of upstream rings, so runs are long and the solve reads x contiguously.
   run_cols_.clear();
@@ -150,7 +156,8 @@ void BlockTriangularSolver::IndexCouplings(const SparseRows& pattern) {
   run_begin_.push_back(count);  // the end of the last run
 }
 
-void BlockTriangularSolver::OrderComponents(const SparseRows& pattern) {
+template <class Scalar>
+void BlockTriangularSolverT<Scalar>::OrderComponents(const SparseRowsT<Scalar>& pattern) {
   int count = 0;
   block_of_ = TarjanComponents(pattern, count);
   // Counting sort by component; visiting unknowns in ascending order keeps blocks ascending.
@@ -167,7 +174,8 @@ void BlockTriangularSolver::OrderComponents(const SparseRows& pattern) {
   }
 }
 
-void BlockTriangularSolver::UpdateStatistics() {
+template <class Scalar>
+void BlockTriangularSolverT<Scalar>::UpdateStatistics() {
   const std::size_t analyses = stats_.analyses;
   stats_ = BlockStatistics{};
   stats_.analyses = analyses;
@@ -184,7 +192,8 @@ void BlockTriangularSolver::UpdateStatistics() {
   }
 }
 
-void BlockTriangularSolver::Factor(const SparseRows& a) {
+template <class Scalar>
+void BlockTriangularSolverT<Scalar>::Factor(const SparseRowsT<Scalar>& a) {
   if (!SamePattern(a)) Analyze(a);
   Require(a.values.size() == a.cols.size(), "values and columns differ in size");
   factored_ = false;
@@ -212,7 +221,8 @@ void BlockTriangularSolver::Factor(const SparseRows& a) {
   factored_ = true;
 }
 
-void BlockTriangularSolver::GatherCouplings(const SparseRows& a) {
+template <class Scalar>
+void BlockTriangularSolverT<Scalar>::GatherCouplings(const SparseRowsT<Scalar>& a) {
   coupling_values_.clear();
   coupling_values_.reserve(run_begin_.back());
   for (const int r : members_) {
@@ -223,11 +233,12 @@ void BlockTriangularSolver::GatherCouplings(const SparseRows& a) {
   }
 }
 
-void BlockTriangularSolver::FactorBlock(const SparseRows& a, std::size_t b) {
+template <class Scalar>
+void BlockTriangularSolverT<Scalar>::FactorBlock(const SparseRowsT<Scalar>& a, std::size_t b) {
   const auto members = Block(b);
   const int self = static_cast<int>(b);
   const Eigen::Index s = static_cast<Eigen::Index>(members.size());
-  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(s, s);
+  Matrix d = Matrix::Zero(s, s);
   for (Eigen::Index k = 0; k < s; ++k) {
     const auto cols = a.ColsOf(static_cast<std::size_t>(members[k]));
     const auto values = a.ValuesOf(static_cast<std::size_t>(members[k]));
@@ -236,7 +247,7 @@ void BlockTriangularSolver::FactorBlock(const SparseRows& a, std::size_t b) {
   }
   if (s == 1) {  // most blocks upstream of the first ring: no LU object needed
     pivot_[b] = d(0, 0);
-    rcond_[b] = (d(0, 0) != 0 && std::isfinite(d(0, 0))) ? 1.0 : 0.0;
+    rcond_[b] = (std::abs(d(0, 0)) != 0 && std::isfinite(std::abs(d(0, 0)))) ? 1.0 : 0.0;
     return;
   }
   lu_[b].compute(d);
@@ -245,20 +256,25 @@ void BlockTriangularSolver::FactorBlock(const SparseRows& a, std::size_t b) {
   rcond_[b] = smallest_pivot > 0 ? lu_[b].rcond() : 0.0;
 }
 
-void BlockTriangularSolver::SubtractCouplings(std::size_t p, RowMatrix& x) const {
+template <class Scalar>
+void BlockTriangularSolverT<Scalar>::SubtractCouplings(std::size_t p, RowMatrix& x) const {
   const int r = members_[p];
   for (std::size_t k = row_runs_[p]; k < row_runs_[p + 1]; ++k) {
     const Eigen::Index len = static_cast<Eigen::Index>(run_begin_[k + 1] - run_begin_[k]);
-    const Eigen::Map<const Eigen::RowVectorXd> a(coupling_values_.data() + run_begin_[k], len);
-    // The run's columns lie in earlier blocks, never at row r: no aliasing.
+    using RowVector = Eigen::Matrix<Scalar, 1, Eigen::Dynamic>;
+    using ColVector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+    const Eigen::Map<const RowVector> a(coupling_values_.data() + run_begin_[k], len);
+    // The run's columns lie in earlier blocks, never at row r: no aliasing. (No dot(): it would
+    // conjugate complex values.)
     if (x.cols() == 1)
-      x(r, 0) -= a.dot(Eigen::Map<const Eigen::RowVectorXd>(&x(run_cols_[k], 0), len));
+      x(r, 0) -= (a * Eigen::Map<const ColVector>(&x(run_cols_[k], 0), len))(0, 0);
     else
       x.row(r).noalias() -= a * x.middleRows(run_cols_[k], len);
   }
 }
 
-void BlockTriangularSolver::SolveInPlace(RowMatrix& x) const {
+template <class Scalar>
+void BlockTriangularSolverT<Scalar>::SolveInPlace(RowMatrix& x) const {
   for (std::size_t b = 0; b < num_blocks(); ++b) {
     const std::size_t start = block_offsets_[b], s = block_offsets_[b + 1] - start;
     // r_b - sum_{c < b} A_bc x_c; earlier blocks' rows of x already hold their solution.
@@ -269,23 +285,68 @@ void BlockTriangularSolver::SolveInPlace(RowMatrix& x) const {
     }
     RowMatrix rb(static_cast<Eigen::Index>(s), x.cols());
     for (std::size_t k = 0; k < s; ++k) rb.row(static_cast<Eigen::Index>(k)) = x.row(members_[start + k]);
-    const Eigen::MatrixXd xb = lu_[b].solve(rb);
+    const Matrix xb = lu_[b].solve(rb);
     for (std::size_t k = 0; k < s; ++k) x.row(members_[start + k]) = xb.row(static_cast<Eigen::Index>(k));
   }
 }
 
-Eigen::MatrixXd BlockTriangularSolver::Solve(const Eigen::MatrixXd& rhs) const {
-  if (!factored_) throw NumericalError("BlockTriangularSolver::Solve before a successful Factor");
-  if (static_cast<std::size_t>(rhs.rows()) != stats_.n)
-    throw InputError("rhs", fmt::format("{} rows for n = {}", rhs.rows(), stats_.n));
+template <class Scalar>
+void BlockTriangularSolverT<Scalar>::SolveTransposedInPlace(RowMatrix& x) const {
+  for (std::size_t b = num_blocks(); b-- > 0;) {
+    const std::size_t start = block_offsets_[b], s = block_offsets_[b + 1] - start;
+    // Later blocks have already scattered their couplings into this block's rows.
+    if (s == 1) {
+      x.row(members_[start]) /= pivot_[b];
+    } else {
+      RowMatrix rb(static_cast<Eigen::Index>(s), x.cols());
+      for (std::size_t k = 0; k < s; ++k) rb.row(static_cast<Eigen::Index>(k)) = x.row(members_[start + k]);
+      const Matrix xb = lu_[b].transpose().solve(rb);
+      for (std::size_t k = 0; k < s; ++k) x.row(members_[start + k]) = xb.row(static_cast<Eigen::Index>(k));
+    }
+    // (A_bc)ᵀ x_b leaves the right-hand side of every earlier block c.
+    for (std::size_t p = start; p < start + s; ++p) {
+      const int r = members_[p];
+      for (std::size_t k = row_runs_[p]; k < row_runs_[p + 1]; ++k) {
+        const Eigen::Index len = static_cast<Eigen::Index>(run_begin_[k + 1] - run_begin_[k]);
+        const Eigen::Map<const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>> a(coupling_values_.data() + run_begin_[k], len);
+        x.middleRows(run_cols_[k], len).noalias() -= a * x.row(r);
+      }
+    }
+  }
+}
+
+template <class Scalar>
+void BlockTriangularSolverT<Scalar>::CheckRhs(Eigen::Index rows) const {
+  if (!factored_) throw NumericalError("BlockTriangularSolver: solve before a successful Factor");
+  if (static_cast<std::size_t>(rows) != stats_.n)
+    throw InputError("rhs", fmt::format("{} rows for n = {}", rows, stats_.n));
+}
+
+template <class Scalar>
+typename BlockTriangularSolverT<Scalar>::Matrix BlockTriangularSolverT<Scalar>::Solve(const Matrix& rhs) const {
+  CheckRhs(rhs.rows());
   // Row-major so that a row update (one unknown, all right-hand sides) is contiguous.
   RowMatrix x = rhs;
   SolveInPlace(x);
   return x;
 }
 
-Eigen::VectorXd BlockTriangularSolver::Solve(const Eigen::VectorXd& rhs) const {
-  return Solve(Eigen::MatrixXd(rhs)).col(0);
+template <class Scalar>
+typename BlockTriangularSolverT<Scalar>::Matrix BlockTriangularSolverT<Scalar>::SolveTransposed(const Matrix& rhs) const {
+  CheckRhs(rhs.rows());
+  RowMatrix x = rhs;  // row-major, as in Solve
+  SolveTransposedInPlace(x);
+  return x;
 }
+
+template <class Scalar>
+typename BlockTriangularSolverT<Scalar>::Vector BlockTriangularSolverT<Scalar>::Solve(const Vector& rhs) const {
+  return Solve(Matrix(rhs)).col(0);
+}
+
+template void ValidateSparseRows(const SparseRowsT<double>&);
+template void ValidateSparseRows(const SparseRowsT<std::complex<double>>&);
+template class BlockTriangularSolverT<double>;
+template class BlockTriangularSolverT<std::complex<double>>;
 
 }  // namespace hypan::engine

@@ -25,11 +25,12 @@ HarmonicInfluence AssembleHarmonicInfluence(const Panels& p, std::span<const cha
   const double lambda = k_per_length * mach * mach / b2, mu = k_per_length * mach / b2;
 
   HarmonicInfluence out;
-  out.n = n;
-  out.offsets = std::move(pat.rows.offsets);
-  out.cols = std::move(pat.rows.cols);
-  const std::size_t nnz = out.cols.size();
-  out.normalwash.assign(nnz, Complex{});
+  SparseRowsT<Complex>& A = out.normalwash;
+  A.n = n;
+  A.offsets = std::move(pat.rows.offsets);
+  A.cols = std::move(pat.rows.cols);
+  const std::size_t nnz = A.cols.size();
+  A.values.assign(nnz, Complex{});
   out.tangent1.assign(nnz, Complex{});
   out.tangent2.assign(nnz, Complex{});
   out.potential.assign(nnz, Complex{});
@@ -37,14 +38,14 @@ HarmonicInfluence AssembleHarmonicInfluence(const Panels& p, std::span<const cha
   std::size_t evaluations = 0, triangles = 0;
 #pragma omp parallel for schedule(dynamic, 16) reduction(+ : evaluations, triangles)
   for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t begin = out.offsets[i], end = out.offsets[i + 1];
+    const std::size_t begin = A.offsets[i], end = A.offsets[i + 1];
     if (!active[i]) {
-      out.normalwash[begin] = 1.0;  // passive row: sigma_i = 0
+      A.values[begin] = 1.0;  // passive row: sigma_i = 0
       continue;
     }
     const Point3 x = At(p.centroid, i);
     const auto& r = g.receivers[i];
-    std::span<const int> cols(out.cols.data() + begin, end - begin);
+    std::span<const int> cols(A.cols.data() + begin, end - begin);
     // Adds panel j's (or its mirror image's) influence at x to slot k.
     auto add = [&](std::size_t k, std::size_t j, bool mirror) {
       const auto& v = g.vertices[j];
@@ -56,7 +57,7 @@ HarmonicInfluence AssembleHarmonicInfluence(const Panels& p, std::span<const cha
       const Complex phase = std::polar(1.0, -lambda * (x.x - p.centroid[0][j])) * (-kInv2Pi);
       const Complex vx = phase * Complex(h.grad.x, -lambda * h.psi), vy = phase * (ys * h.grad.y),
                     vz = phase * h.grad.z;
-      out.normalwash[begin + k] += r[0].x() * vx + r[0].y() * vy + r[0].z() * vz;
+      A.values[begin + k] += r[0].x() * vx + r[0].y() * vy + r[0].z() * vz;
       out.tangent1[begin + k] += r[1].x() * vx + r[1].y() * vy + r[1].z() * vz;
       out.tangent2[begin + k] += r[2].x() * vx + r[2].y() * vy + r[2].z() * vz;
       out.potential[begin + k] += phase * h.psi;
@@ -81,28 +82,6 @@ HarmonicInfluence AssembleHarmonicInfluence(const Panels& p, std::span<const cha
   out.evaluations = evaluations;
   out.triangles = triangles;
   return out;
-}
-
-SparseRows RealEquivalent(const HarmonicInfluence& h) {
-  SparseRows a;
-  a.n = 2 * h.n;
-  a.cols.reserve(4 * h.cols.size());
-  a.values.reserve(4 * h.cols.size());
-  for (std::size_t i = 0; i < h.n; ++i) {
-    const std::size_t begin = h.offsets[i], end = h.offsets[i + 1];
-    for (int part = 0; part < 2; ++part) {  // row 2i: Re of the equation, row 2i + 1: Im
-      for (std::size_t e = begin; e < end; ++e) {
-        const Complex c = h.normalwash[e];
-        const int j = h.cols[e];
-        a.cols.push_back(2 * j);
-        a.values.push_back(part == 0 ? c.real() : c.imag());
-        a.cols.push_back(2 * j + 1);
-        a.values.push_back(part == 0 ? -c.imag() : c.real());
-      }
-      a.offsets.push_back(a.cols.size());
-    }
-  }
-  return a;
 }
 
 }  // namespace hypan::engine

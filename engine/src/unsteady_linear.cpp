@@ -31,7 +31,9 @@ UnsteadyLinearModel::UnsteadyLinearModel(const SteadyLinearModel& steady, double
   const double mach = steady.mach();
   influence_ = AssembleHarmonicInfluence(p, active_, mach, steady_options_.boundary_condition, k / ref_length,
                                          options.kernel, steady_options_.dod);
-  solver_.Factor(RealEquivalent(influence_));
+  solver_.Factor(influence_.normalwash);
+  influence_.normalwash.values = {};  // factored: only the pattern is needed from here on
+  influence_.normalwash.values.shrink_to_fit();
   stats_.pairs = influence_.evaluations;
   stats_.triangles = influence_.triangles;
   stats_.blocks = solver_.statistics();
@@ -64,15 +66,15 @@ std::size_t UnsteadyLinearModel::AddMotion(const MotionField& m) {
                                            m.name));
   const std::size_t n = p.count;
   const auto N = static_cast<Eigen::Index>(n);
-  // Right-hand sides w·∇φ₁ = ik w·ĥ (basis 0) and w·D_c h (bases 1..3), as real pairs.
-  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(2 * N, 4);
+  // Right-hand sides w·∇φ₁ = ik w·ĥ (basis 0) and w·D_c h (bases 1..3).
+  Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(N, 4);
   for (std::size_t i = 0; i < n; ++i) {
     if (!active_[i]) continue;
-    const auto r = static_cast<Eigen::Index>(2 * i);
-    rhs(r + 1, 0) = k_ * w_[i].dot(m.h_hat[i]);
+    const auto r = static_cast<Eigen::Index>(i);
+    rhs(r, 0) = Complex(0, k_ * w_[i].dot(m.h_hat[i]));
     for (int c = 0; c < 3; ++c) rhs(r, c + 1) = w_[i].dot(m.dh[c][i]);
   }
-  const Eigen::MatrixXd sol = solver_.Solve(rhs);
+  const Eigen::MatrixXcd sol = solver_.Solve(rhs);
 
   Basis b;
   for (int c = 0; c < 4; ++c) {
@@ -83,18 +85,19 @@ std::size_t UnsteadyLinearModel::AddMotion(const MotionField& m) {
   for (std::size_t i = 0; i < n; ++i) {
     if (!active_[i]) continue;
     std::array<Complex, 4> phi{}, s1{}, s2{};
-    for (std::size_t e = influence_.offsets[i]; e < influence_.offsets[i + 1]; ++e) {
-      const auto j = static_cast<Eigen::Index>(influence_.cols[e]);
+    const SparseRowsT<Complex>& A = influence_.normalwash;
+    for (std::size_t e = A.offsets[i]; e < A.offsets[i + 1]; ++e) {
+      const auto j = static_cast<Eigen::Index>(A.cols[e]);
       for (int c = 0; c < 4; ++c) {
-        const Complex sigma(sol(2 * j, c), sol(2 * j + 1, c));
+        const Complex sigma = sol(j, c);
         phi[c] += influence_.potential[e] * sigma;
         s1[c] += influence_.tangent1[e] * sigma;
         s2[c] += influence_.tangent2[e] * sigma;
       }
     }
-    const auto r = static_cast<Eigen::Index>(2 * i);
+    const auto r = static_cast<Eigen::Index>(i);
     for (int c = 0; c < 4; ++c) {
-      const Complex normal(rhs(r, c), rhs(r + 1, c));
+      const Complex normal = rhs(r, c);
       b.phi[c][i] = phi[c];
       b.grad[c][i] = inverse_frames_[i].cast<Complex>() * Eigen::Vector3cd(normal, s1[c], s2[c]);
     }
@@ -141,6 +144,89 @@ UnsteadySurfaceFlow UnsteadyLinearModel::Pressure(const SteadySurfaceFlow& mean,
     const double dt = kernels::PressureTimeDerivative(rule, v0.x(), v0.y(), v0.z(), mach, gamma);
     out.cp[i] = g.d_u * v1.x() + g.d_v * v1.y() + g.d_w * v1.z() +
                 dt * (time_factor * phi[i] + Complex(0, k_) * m.h_hat[i].dot(V));
+  }
+  return out;
+}
+
+PressureFunctionals UnsteadyLinearModel::Functionals(const SteadySurfaceFlow& mean,
+                                                     const std::vector<std::vector<double>>& weights) const {
+  const Panels& p = steady_->panels();
+  const std::size_t n = p.count, m = weights.size();
+  for (const auto& g : weights)
+    if (g.size() != n) throw InputError("weights", fmt::format("{} weights for {} panels", g.size(), n));
+  const double mach = steady_->mach(), gamma = steady_options_.gamma;
+  const auto rule = steady_options_.pressure;
+  PressureFunctionals out;
+  out.k_ = k_;
+  out.V_ = FreeStreamDirection(mean.alpha, mean.beta);
+  out.w_ = w_;
+  out.u_.assign(m, std::vector<Complex>(n));
+  out.q_.assign(m, std::vector<Eigen::Vector3d>(n, Eigen::Vector3d::Zero()));
+  out.f_.assign(m, std::vector<Complex>(n));
+  // Per panel: Cp₁ = p·(r, s1, s2) + iκ d φ + a·a₁ + ik d ĥ·V̂, with p = Mᵀ a (M the inverse
+  // frame), s1, s2, φ the influence sums of σ; the sums' coefficients c go into y = Σ cᵀ T.
+  const Complex ikappa(0, k_ / ref_length_);
+  std::vector<Complex> c1(n * m), c2(n * m), c3(n * m);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!active_[i]) continue;
+    const Eigen::Vector3d& v0 = mean.perturbation[i];
+    const kernels::PressureGradient g = kernels::PressureCoefficientGradient(rule, v0.x(), v0.y(), v0.z(), mach, gamma);
+    const double dt = kernels::PressureTimeDerivative(rule, v0.x(), v0.y(), v0.z(), mach, gamma);
+    const Eigen::Vector3d a{g.d_u, g.d_v, g.d_w};
+    const Eigen::Vector3d pv = inverse_frames_[i].transpose() * a;
+    for (std::size_t f = 0; f < m; ++f) {
+      const double gi = weights[f][i];
+      out.u_[f][i] = gi * pv[0];
+      out.q_[f][i] = gi * a;
+      out.f_[f][i] = Complex(0, k_) * (gi * dt);
+      c1[i * m + f] = gi * pv[1];
+      c2[i * m + f] = gi * pv[2];
+      c3[i * m + f] = ikappa * (gi * dt);
+    }
+  }
+  // y_j = Σ_{pairs (i, j)} c1_i T1_ij + c2_i T2_ij + c3_i Φ_ij, per thread, then summed.
+  std::vector<Complex> y(n * m);
+#pragma omp parallel
+  {
+    std::vector<Complex> local(n * m);
+#pragma omp for schedule(dynamic, 64) nowait
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!active_[i]) continue;
+      const SparseRowsT<Complex>& A = influence_.normalwash;
+      for (std::size_t e = A.offsets[i]; e < A.offsets[i + 1]; ++e) {
+        const std::size_t j = static_cast<std::size_t>(A.cols[e]);
+        const Complex t1 = influence_.tangent1[e], t2 = influence_.tangent2[e], ph = influence_.potential[e];
+        for (std::size_t f = 0; f < m; ++f)
+          local[j * m + f] += c1[i * m + f] * t1 + c2[i * m + f] * t2 + c3[i * m + f] * ph;
+      }
+    }
+#pragma omp critical
+    for (std::size_t e = 0; e < n * m; ++e) y[e] += local[e];
+  }
+  // Aᵀ z = y (the plain transpose): the adjoint solutions.
+  const auto N = static_cast<Eigen::Index>(n), M = static_cast<Eigen::Index>(m);
+  Eigen::MatrixXcd b(N, M);
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t f = 0; f < m; ++f) b(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(f)) = y[j * m + f];
+  const Eigen::MatrixXcd z = solver_.SolveTransposed(b);
+  for (std::size_t j = 0; j < n; ++j)
+    for (std::size_t f = 0; f < m; ++f) out.u_[f][j] += z(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(f));
+  return out;
+}
+
+std::vector<Complex> PressureFunctionals::Evaluate(const MotionField& m) const {
+  const std::size_t n = w_.size();
+  if (m.h_hat.size() != n || m.dh[0].size() != n)
+    throw InputError("motion", fmt::format("motion '{}' does not match the {} panels", m.name, n));
+  std::vector<Complex> out(u_.size());
+  const Complex ik(0, k_);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d dh = V_.x() * m.dh[0][i] + V_.y() * m.dh[1][i] + V_.z() * m.dh[2][i];
+    const Complex r = ik * w_[i].dot(m.h_hat[i]) + w_[i].dot(dh);  // zero on passive panels (w = 0)
+    const Eigen::Vector3cd a1 = -ik * m.h_hat[i].cast<Complex>() - dh.cast<Complex>();
+    const double hv = m.h_hat[i].dot(V_);
+    for (std::size_t f = 0; f < u_.size(); ++f)
+      out[f] += u_[f][i] * r + q_[f][i].cast<Complex>().dot(a1) + f_[f][i] * hv;
   }
   return out;
 }

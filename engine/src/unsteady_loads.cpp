@@ -47,6 +47,48 @@ std::complex<double> GeneralizedForce(const Panels& p, std::span<const std::comp
   return q / ref.area;
 }
 
+std::vector<std::vector<double>> LoadWeights(const Panels& p, const LoadReference& ref,
+                                             const std::vector<bool>& include) {
+  // F = -Σ cp A n, M = Σ (c - ref) × F_i; a half body doubles fx, fz and my and drops the rest.
+  const double fs = 1.0 / ref.area, ms = 1.0 / (ref.area * ref.length), two = p.mirror_y ? 2.0 : 1.0,
+               keep = p.mirror_y ? 0.0 : 1.0;
+  std::vector<std::vector<double>> g(6, std::vector<double>(p.count, 0.0));
+  for (std::size_t i = 0; i < p.count; ++i) {
+    if (!include.empty() && !include[static_cast<std::size_t>(p.component[i])]) continue;
+    const Eigen::Vector3d f = -p.area[i] * p.Normal(i);  // per unit Cp
+    const Eigen::Vector3d mo = (p.Centroid(i) - ref.moment_center).cross(f);
+    g[0][i] = two * f.z() * fs;
+    g[1][i] = two * f.x() * fs;
+    g[2][i] = keep * f.y() * fs;
+    g[3][i] = two * mo.y() * ms;
+    g[4][i] = -keep * mo.z() * ms;
+    g[5][i] = -keep * mo.x() * ms;
+  }
+  return g;
+}
+
+std::vector<double> HingeMomentWeights(const Panels& p, int component, const Eigen::Vector3d& hinge,
+                                       const LoadReference& ref) {
+  if (component < 0 || component >= static_cast<int>(p.component_names.size()))
+    throw InputError("component", fmt::format("no component {} for the hinge moment", component));
+  std::vector<double> g(p.count, 0.0);
+  const double scale = (p.mirror_y ? 2.0 : 1.0) / (ref.area * ref.length);
+  for (std::size_t i = 0; i < p.count; ++i)
+    if (p.component[i] == component) g[i] = scale * (p.Centroid(i) - hinge).cross(-p.area[i] * p.Normal(i)).y();
+  return g;
+}
+
+std::vector<double> GeneralizedForceWeights(const Panels& p, const MotionField& mode_i, const LoadReference& ref,
+                                            const std::vector<bool>& include) {
+  if (mode_i.h_hat.size() != p.count) throw InputError("mode", "the mode does not match the panels");
+  std::vector<double> g(p.count, 0.0);
+  const double scale = (p.mirror_y ? 2.0 : 1.0) / ref.area;
+  for (std::size_t i = 0; i < p.count; ++i)
+    if (include.empty() || include[static_cast<std::size_t>(p.component[i])])
+      g[i] = -scale * p.area[i] * p.Normal(i).dot(mode_i.h_hat[i]);
+  return g;
+}
+
 PitchPlungeDerivatives DerivativesFromPitchPlunge(std::complex<double> cn_pitch, std::complex<double> cm_pitch,
                                                   std::complex<double> cn_plunge, std::complex<double> cm_plunge,
                                                   double k) {

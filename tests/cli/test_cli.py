@@ -268,6 +268,13 @@ class Cli(unittest.TestCase):
             p = run("run", str(job), "--json", "--out", str(out), "--quiet")
             self.assertEqual(p.returncode, 0, p.stderr)
             j = json.loads(p.stdout)
+            # In-phase and out-of-phase panel Cp per motion in the .vtp; each steady Cp once.
+            cpv = Path(d) / "cp.vtp"
+            self.assertEqual(run("run", str(job), "--cp", str(cpv), "--quiet").returncode, 0)
+            names = [a.get("Name") for a in ET.parse(cpv).getroot().iter("DataArray")]
+            self.assertIn("Cp_re vpitch M=2 k=0.2 alpha=2 beta=0", names)
+            self.assertIn("Cp_im pitch M=2 k=0.2 alpha=0 beta=0", names)
+            self.assertEqual(names.count("Cp M=2 alpha=0 beta=0"), 1)
             k0, k1 = [r for r in j["derivatives"]]
             for r in (k0, k1):
                 for key in ["CNq_plus_CNalphadot", "Cmq_plus_Cmalphadot", "CN_alphadot", "Cm_alphadot", "CN_q",

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdint>
 #include <iostream>
 #include <numeric>
@@ -128,14 +129,48 @@ TEST_P(BlockSolverDod, MatchesDenseLuForOneAndSevenRightHandSides) {
   const Eigen::MatrixXd x7 = solver.Solve(b7);
   EXPECT_LT(RelativeError(x7, SolveDense(a, b7)), 1e-10);
   EXPECT_LT((ToDense(a) * x7 - b7).norm() / b7.norm(), 1e-12);  // the residual too
+  // The transposed (adjoint) solve.
+  const Eigen::MatrixXd dense_t = ToDense(a).transpose();
+  const Eigen::MatrixXd y7 = solver.SolveTransposed(b7);
+  EXPECT_LT(RelativeError(y7, Eigen::PartialPivLU<Eigen::MatrixXd>(dense_t).solve(b7)), 1e-10);
+  EXPECT_LT((dense_t * y7 - b7).norm() / b7.norm(), 1e-12);
+}
+
+// The complex instantiation (the harmonic method's): a complex matrix on the same pattern,
+// Solve and SolveTransposed (plain transpose, no conjugation) against dense complex LU.
+TEST_P(BlockSolverDod, ComplexMatchesDenseLuBothWays) {
+  const Flow f = GetParam();
+  SparseRows re = BodyPattern(f.mach, f.alpha_deg), im = re;
+  FillValues(re, 11);
+  FillValues(im, 13);
+  SparseRowsT<std::complex<double>> a;
+  a.n = re.n;
+  a.offsets = re.offsets;
+  a.cols = re.cols;
+  for (std::size_t e = 0; e < re.values.size(); ++e) a.values.push_back({re.values[e], 0.5 * im.values[e]});
+  BlockTriangularSolverT<std::complex<double>> solver;
+  solver.Factor(a);
+  Eigen::MatrixXcd dense = Eigen::MatrixXcd::Zero(static_cast<Eigen::Index>(a.n), static_cast<Eigen::Index>(a.n));
+  for (std::size_t i = 0; i < a.n; ++i)
+    for (std::size_t e = a.offsets[i]; e < a.offsets[i + 1]; ++e) dense(static_cast<Eigen::Index>(i), a.cols[e]) = a.values[e];
+  const Eigen::MatrixXcd b = RandomRhs(a.n, 3, 5).cast<std::complex<double>>() +
+                             std::complex<double>(0, 1) * RandomRhs(a.n, 3, 7).cast<std::complex<double>>();
+  const Eigen::MatrixXcd x = solver.Solve(b), y = solver.SolveTransposed(b);
+  EXPECT_LT((dense * x - b).norm() / b.norm(), 1e-12);
+  EXPECT_LT((dense.transpose() * y - b).norm() / b.norm(), 1e-12);
+  const Eigen::VectorXcd x1 = solver.Solve(Eigen::VectorXcd(b.col(0)));
+  EXPECT_LT((x1 - x.col(0)).norm() / x.col(0).norm(), 1e-14);
 }
 
 INSTANTIATE_TEST_SUITE_P(BlockSolver, BlockSolverDod,
                          ::testing::Values(Flow{1.5, 0}, Flow{1.5, 10}, Flow{2, 0}, Flow{2, 10}, Flow{6, 0},
                                            Flow{6, 10}),
                          [](const auto& info) {
-                           return "M" + std::to_string(static_cast<int>(info.param.mach * 10)) + "_alpha" +
-                                  std::to_string(static_cast<int>(info.param.alpha_deg));
+                           // (ostringstream: GCC 12 warns falsely (-Wrestrict) on the + chain here)
+                           std::ostringstream name;
+                           name << "M" << static_cast<int>(info.param.mach * 10) << "_alpha"
+                                << static_cast<int>(info.param.alpha_deg);
+                           return name.str();
                          });
 
 TEST(BlockSolver, BodyAtMach2SplitsIntoManySmallBlocks) {

@@ -65,12 +65,12 @@ TEST(UnsteadyLinear, ZeroFrequencyAssemblyIsTheSteadyOne) {
     const auto bc = LinearBoundaryCondition::kExactTangency;
     const InfluenceMatrices s = AssembleSteadyInfluence(p, active, M, bc);
     const HarmonicInfluence h = AssembleHarmonicInfluence(p, active, M, bc, 0.0);
-    ASSERT_EQ(h.cols.size(), s.normalwash.cols.size());
+    ASSERT_EQ(h.normalwash.cols.size(), s.normalwash.cols.size());
     double scale = 0, err = 0;
-    for (std::size_t e = 0; e < h.cols.size(); ++e) {
-      ASSERT_EQ(h.cols[e], s.normalwash.cols[e]);
+    for (std::size_t e = 0; e < h.normalwash.cols.size(); ++e) {
+      ASSERT_EQ(h.normalwash.cols[e], s.normalwash.cols[e]);
       scale = std::max(scale, std::abs(s.normalwash.values[e]));
-      err = std::max({err, std::abs(h.normalwash[e] - s.normalwash.values[e]),
+      err = std::max({err, std::abs(h.normalwash.values[e] - s.normalwash.values[e]),
                       std::abs(h.tangent1[e] - s.tangent1[e]), std::abs(h.tangent2[e] - s.tangent2[e])});
     }
     std::printf("  M %.1f: harmonic(k = 0) vs steady assembly: max diff %.2e of %.2e\n", M, err, scale);
@@ -88,8 +88,9 @@ TEST(UnsteadyLinear, MatrixIsLinearInSmallK) {
   const HarmonicInfluence a1 = AssembleHarmonicInfluence(p, active, 2.0, bc, 1e-3);
   const HarmonicInfluence a2 = AssembleHarmonicInfluence(p, active, 2.0, bc, 2e-3);
   double scale = 0, err = 0;
-  for (std::size_t e = 0; e < a0.cols.size(); ++e) {
-    const Complex d1 = (a1.normalwash[e] - a0.normalwash[e]) / 1e-3, d2 = (a2.normalwash[e] - a0.normalwash[e]) / 2e-3;
+  for (std::size_t e = 0; e < a0.normalwash.cols.size(); ++e) {
+    const Complex d1 = (a1.normalwash.values[e] - a0.normalwash.values[e]) / 1e-3,
+                  d2 = (a2.normalwash.values[e] - a0.normalwash.values[e]) / 2e-3;
     scale = std::max(scale, std::abs(d1));
     err = std::max(err, std::abs(d1 - d2));
   }
@@ -119,7 +120,9 @@ TEST(UnsteadyLinear, PitchAtZeroFrequencyIsTheSteadyAlphaDerivative) {
           err_yaw = std::max(err_yaw, std::abs(v.cp[i] + f.cp_beta[i]));
         }
         EXPECT_LT(err, 1e-10 * scale) << alpha << " " << beta;
-        if (alpha == 0 && beta == 0) EXPECT_LT(err_yaw, 1e-10 * scale);
+        if (alpha == 0 && beta == 0) {
+          EXPECT_LT(err_yaw, 1e-10 * scale);
+        }
       }
     }
   }
@@ -281,7 +284,9 @@ TEST(UnsteadyLinear, PistonTheoryAtHighMachAndFrequency) {
     EXPECT_LT(sum / counted, previous);
     previous = sum / counted;
     // k = 20 puts half a radian of phase on a panel: resolution, not the method, limits it there.
-    if (k == 20.0) EXPECT_LT(sum / counted, 0.08);
+    if (k == 20.0) {
+      EXPECT_LT(sum / counted, 0.08);
+    }
   }
 }
 
@@ -313,6 +318,55 @@ TEST(UnsteadyLinear, RigidModeGeneralizedForcesAreTheLoadsAndVertexModesAreExact
   EXPECT_NEAR(std::abs(q_zz - Complex(lz.re.CN, lz.im.CN)), 0.0, 1e-12 * std::abs(q_zz));
 }
 
+// The adjoint functionals give every motion's loads, hinge moment and generalized forces as
+// the direct solve does, on full and half bodies at incidence (the "further mode" path).
+TEST(UnsteadyLinear, AdjointFunctionalsEqualTheDirectSolution) {
+  for (const bool half : {false, true}) {
+    BodySpec s = testing_support::OgiveCylinder(2.0, 0.6, 1.5);
+    s.kind = "bent-nose";
+    s.nose_deflection_deg = 3;
+    s.axial_panels = 14;
+    s.circumferential_panels = 12;
+    s.half_body = half;
+    const SurfaceMesh mesh = MakeBody(s);
+    const Panels p = MakePanels(mesh);
+    const SteadyLinearModel steady(p, 2.2);
+    UnsteadyLinearModel model(steady, 0.8, 3.5);
+    LoadReference ref;
+    ref.area = 0.28;
+    ref.length = 3.5;
+    ref.moment_center = {1.7, 0, 0};
+    const std::vector<bool> fore = ForebodyComponents(p, false);
+    std::vector<MotionField> motions{PitchMotion(p, 1.2, 3.5), PlungeMotion(p, 3.5)};
+    if (!half) motions.push_back(YawMotion(p, 1.2, 3.5));
+    std::vector<Eigen::Vector3d> bend(mesh.vertices.size());
+    for (std::size_t v = 0; v < bend.size(); ++v) bend[v] = {0, 0, 0.1 * std::pow(mesh.vertices[v].x() / 3.5, 2)};
+    motions.push_back(VertexMotion(mesh, p, "bend", bend, 3.5));
+    const int nose = static_cast<int>(std::find(p.component_names.begin(), p.component_names.end(), "nose") -
+                                      p.component_names.begin());
+    const Eigen::Vector3d hinge{2.0, 0, 0};
+    std::vector<std::vector<double>> w = LoadWeights(p, ref, fore);
+    w.push_back(HingeMomentWeights(p, nose, hinge, ref));
+    for (const auto& m : motions) w.push_back(GeneralizedForceWeights(p, m, ref, fore));
+    const SteadySurfaceFlow f = steady.Solve(4 * kDeg, half ? 0.0 : 2 * kDeg);
+    const PressureFunctionals fun = model.Functionals(f, w);
+    for (const auto& m : motions) {
+      const std::vector<Complex> fast = fun.Evaluate(m);
+      const UnsteadySurfaceFlow u = model.Pressure(f, model.AddMotion(m));
+      const ComplexBodyLoads l = IntegrateComplexLoads(p, u.cp, ref, fore);
+      std::vector<Complex> direct{{l.re.CN, l.im.CN}, {l.re.CA, l.im.CA}, {l.re.CY, l.im.CY},
+                                  {l.re.Cm, l.im.Cm}, {l.re.Cn, l.im.Cn}, {l.re.Cl, l.im.Cl}};
+      direct.push_back(ComplexHingeMoment(p, u.cp, nose, hinge, ref));
+      for (const auto& mi : motions) direct.push_back(GeneralizedForce(p, u.cp, mi, ref, fore));
+      ASSERT_EQ(fast.size(), direct.size());
+      double scale = 0;
+      for (const Complex& c : direct) scale = std::max(scale, std::abs(c));
+      for (std::size_t o = 0; o < fast.size(); ++o)
+        EXPECT_NEAR(std::abs(fast[o] - direct[o]), 0.0, 1e-10 * scale) << m.name << " output " << o << " half " << half;
+    }
+  }
+}
+
 // First-order convergence in panel size, and convergence in the kernel tolerance (the expansion's
 // remainder): M 1.5, k 1, where λ = kM²/β² = 1.8 per length.
 TEST(UnsteadyLinear, ConvergesInPanelSizeAndKernelTolerance) {
@@ -328,7 +382,9 @@ TEST(UnsteadyLinear, ConvergesInPanelSizeAndKernelTolerance) {
     const double d = step ? std::abs(cn - prev_n) + std::abs(cm - prev_m) : 0;
     std::printf("    %2d x %2d: CN/θ %.4f%+.4fi  Cm/θ %.4f%+.4fi  change %.4f\n", na, 4 * na / 3, cn.real(), cn.imag(),
                 cm.real(), cm.imag(), d);
-    if (step == 2) EXPECT_LT(d, 0.7 * d_prev);  // first order: halves
+    if (step == 2) {
+      EXPECT_LT(d, 0.7 * d_prev);  // first order: halves
+    }
     d_prev = d;
     prev_n = cn;
     prev_m = cm;

@@ -5,7 +5,9 @@
 // i -> j (A_ij != 0) are the diagonal blocks; each gets a dense LU and the system is solved by
 // block forward substitution. The symbolic analysis (components, their order) depends only on
 // the pattern and is reused when the values change; the factorization is reused for any number
-// of right-hand sides (design/method.md section 5).
+// of right-hand sides (design/method.md section 5). Real (steady) and complex (harmonic) values;
+// transposed solves for adjoint problems.
+#include <complex>
 #include <cstddef>
 #include <span>
 #include <vector>
@@ -20,25 +22,29 @@ namespace hypan::engine {
 
 // A square matrix in compressed rows: row i holds the entries cols/values[offsets[i] ..
 // offsets[i+1]), column indices strictly ascending. Explicit zeros are structural nonzeros.
-struct SparseRows {
+// Real (steady) or complex (harmonic) values.
+template <class Scalar>
+struct SparseRowsT {
   std::size_t n = 0;
   std::vector<std::size_t> offsets{0};
   LargeVector<int> cols;
-  LargeVector<double> values;
+  LargeVector<Scalar> values;
 
   std::size_t Nonzeros() const { return cols.size(); }
   std::span<const int> ColsOf(std::size_t row) const {
     return {cols.data() + offsets[row], offsets[row + 1] - offsets[row]};
   }
-  std::span<const double> ValuesOf(std::size_t row) const {
+  std::span<const Scalar> ValuesOf(std::size_t row) const {
     return {values.data() + offsets[row], offsets[row + 1] - offsets[row]};
   }
 };
+using SparseRows = SparseRowsT<double>;
 
 // The DoD pattern of n receiving points over n panels (point i belongs to panel i), values 0.
 SparseRows PatternFromDod(const DodResult& dod, std::size_t n);
 // Throws InputError("matrix") unless offsets, column order and range, and sizes are consistent.
-void ValidateSparseRows(const SparseRows& a);
+template <class Scalar>
+void ValidateSparseRows(const SparseRowsT<Scalar>& a);
 Eigen::MatrixXd ToDense(const SparseRows& a);
 // The reference: PartialPivLU of the full dense matrix.
 Eigen::VectorXd SolveDense(const SparseRows& a, const Eigen::VectorXd& rhs);
@@ -57,20 +63,27 @@ struct BlockStatistics {
   std::size_t analyses = 0;           // symbolic analyses performed by this solver so far
 };
 
-class BlockTriangularSolver {
+template <class Scalar>
+class BlockTriangularSolverT {
  public:
+  using Matrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+
   // Blocks whose LU reciprocal-condition estimate falls below min_rcond are treated as singular.
-  explicit BlockTriangularSolver(double min_rcond = 1e-14) : min_rcond_(min_rcond) {}
+  explicit BlockTriangularSolverT(double min_rcond = 1e-14) : min_rcond_(min_rcond) {}
 
   // Symbolic analysis only: components (iterative Tarjan), their dependency order, the block
   // of every unknown and its position in it.
-  void Analyze(const SparseRows& pattern);
+  void Analyze(const SparseRowsT<Scalar>& pattern);
   // Numeric factorization; analyses first unless the pattern equals the analysed one.
   // A singular diagonal block throws NumericalError naming the block and its size.
-  void Factor(const SparseRows& a);
+  void Factor(const SparseRowsT<Scalar>& a);
 
-  Eigen::VectorXd Solve(const Eigen::VectorXd& rhs) const;
-  Eigen::MatrixXd Solve(const Eigen::MatrixXd& rhs) const;  // N x m, m right-hand sides
+  Vector Solve(const Vector& rhs) const;
+  Matrix Solve(const Matrix& rhs) const;  // N x m, m right-hand sides
+  // Solves Aᵀ x = rhs (the plain transpose, also for complex A): the blocks in reverse order,
+  // each coupling scattered upstream (adjoint problems: one solve per output functional).
+  Matrix SolveTransposed(const Matrix& rhs) const;
 
   bool factored() const { return factored_; }
   const BlockStatistics& statistics() const { return stats_; }
@@ -83,15 +96,17 @@ class BlockTriangularSolver {
   std::span<const double> block_rcond() const { return rcond_; }
 
  private:
-  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  using RowMatrix = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-  bool SamePattern(const SparseRows& a) const;
-  void OrderComponents(const SparseRows& pattern);
-  void IndexCouplings(const SparseRows& pattern);
-  void FactorBlock(const SparseRows& a, std::size_t b);
-  void GatherCouplings(const SparseRows& a);
+  bool SamePattern(const SparseRowsT<Scalar>& a) const;
+  void OrderComponents(const SparseRowsT<Scalar>& pattern);
+  void IndexCouplings(const SparseRowsT<Scalar>& pattern);
+  void FactorBlock(const SparseRowsT<Scalar>& a, std::size_t b);
+  void GatherCouplings(const SparseRowsT<Scalar>& a);
   void SubtractCouplings(std::size_t position, RowMatrix& x) const;
   void SolveInPlace(RowMatrix& x) const;
+  void SolveTransposedInPlace(RowMatrix& x) const;
+  void CheckRhs(Eigen::Index rows) const;
   void UpdateStatistics();
 
   double min_rcond_;
@@ -109,11 +124,15 @@ class BlockTriangularSolver {
   std::vector<std::size_t> row_runs_;
   LargeVector<int> run_cols_;
   LargeVector<std::size_t> run_begin_;
-  LargeVector<double> coupling_values_;  // numeric
-  std::vector<Eigen::PartialPivLU<Eigen::MatrixXd>> lu_;  // per block; unused for singletons
-  std::vector<double> pivot_;                              // singleton blocks: the diagonal entry
+  LargeVector<Scalar> coupling_values_;  // numeric
+  std::vector<Eigen::PartialPivLU<Matrix>> lu_;  // per block; unused for singletons
+  std::vector<Scalar> pivot_;                     // singleton blocks: the diagonal entry
   std::vector<double> rcond_;
   BlockStatistics stats_;
 };
+
+using BlockTriangularSolver = BlockTriangularSolverT<double>;
+extern template class BlockTriangularSolverT<double>;
+extern template class BlockTriangularSolverT<std::complex<double>>;
 
 }  // namespace hypan::engine

@@ -5,7 +5,8 @@
 // cos(μR)/R exp(-iλ(x_P - x_Q)) leaves the panel integral, and
 //   φ_ij = -(1/2π) e^{-iλ(x_i - x_j)} Ψ_j(P_i),   ∇φ_ij = -(1/2π) e^{-iλ(x_i - x_j)} (∇Ψ_j - iλ x̂ Ψ_j),
 // with Ψ = ∫∫ cos(μR)/R dS from kernels/harmonic_influence.h, λ = k M²/β², μ = k M/β² (k per
-// unit length of the mesh). At k = 0 this is the steady assembly.
+// unit length of the mesh). At k = 0 this is the steady assembly. The pattern, and so the block
+// structure, is the steady one: BlockTriangularSolverT<Complex> solves it.
 #include <complex>
 #include <cstddef>
 #include <span>
@@ -22,11 +23,10 @@ namespace hypan::engine {
 using Complex = std::complex<double>;
 
 struct HarmonicInfluence {
-  std::size_t n = 0;
-  std::vector<std::size_t> offsets{0};  // the steady pattern (BuildInfluencePattern)
-  LargeVector<int> cols;
-  // w_i·v_ij, t1_i·v_ij, t2_i·v_ij and φ_ij per unit σ_j; passive rows: normalwash 1 on the diagonal.
-  LargeVector<Complex> normalwash, tangent1, tangent2, potential;
+  // w_i·v_ij per unit σ_j in the steady pattern (BuildInfluencePattern); passive rows hold 1 on
+  // the diagonal. t1_i·v_ij, t2_i·v_ij and φ_ij in the same pattern.
+  SparseRowsT<Complex> normalwash;
+  LargeVector<Complex> tangent1, tangent2, potential;
   std::size_t evaluations = 0;  // (panel, point) pairs
   std::size_t triangles = 0;    // sub-triangles integrated over all pairs
 };
@@ -36,9 +36,5 @@ HarmonicInfluence AssembleHarmonicInfluence(const Panels& panels, std::span<cons
                                             LinearBoundaryCondition bc, double k_per_length,
                                             const kernels::HarmonicKernelOptions& kernel = {},
                                             DodMethod method = DodMethod::kEmbreeBvh);
-
-// The complex system as a real one of twice the size, unknowns interleaved (Re σ_j, Im σ_j), so
-// that the block-triangular structure and its solver carry over unchanged.
-SparseRows RealEquivalent(const HarmonicInfluence& h);
 
 }  // namespace hypan::engine

@@ -44,6 +44,26 @@ struct UnsteadySurfaceFlow {
   std::vector<Complex> cp;  // per panel, per unit generalized coordinate; passive panels 0
 };
 
+// Linear functionals L = Σ_i g_i Cp₁_i of the complex pressure about one mean flow (loads,
+// hinge moments, rows of the generalized forces), through their adjoint solutions: once
+// prepared, each motion costs O(N) per functional instead of a solve and a velocity
+// reconstruction over every influence pair (docs/unsteady-linear.md, "Further modes").
+class PressureFunctionals {
+ public:
+  std::size_t size() const { return u_.size(); }
+  // The functionals of one motion: equal to Σ_i g_i Pressure(mean, motion).cp[i].
+  std::vector<Complex> Evaluate(const MotionField& motion) const;
+
+ private:
+  friend class UnsteadyLinearModel;
+  double k_ = 0;
+  Eigen::Vector3d V_ = Eigen::Vector3d::UnitX();
+  std::vector<Eigen::Vector3d> w_;               // tangency vectors (passive panels zero)
+  std::vector<std::vector<Complex>> u_;          // coefficient of the tangency right-hand side r_i
+  std::vector<std::vector<Eigen::Vector3d>> q_;  // g_i ∇_v Cp_i: coefficient of a₁_i
+  std::vector<std::vector<Complex>> f_;          // g_i ∂Cp/∂φ_t ik: coefficient of ĥ_i·V̂
+};
+
 class UnsteadyLinearModel {
  public:
   // Assembles and factors the harmonic system of `steady`'s panels and Mach number at reduced
@@ -59,6 +79,10 @@ class UnsteadyLinearModel {
 
   // The motion's complex Cp about the steady flow `mean` (Solve of the steady model).
   UnsteadySurfaceFlow Pressure(const SteadySurfaceFlow& mean, std::size_t motion) const;
+
+  // Prepares the functionals with weights g (one vector of panel weights each) about `mean`:
+  // one transposed (adjoint) solve for all of them.
+  PressureFunctionals Functionals(const SteadySurfaceFlow& mean, const std::vector<std::vector<double>>& weights) const;
 
   double k() const { return k_; }
   const UnsteadyStatistics& statistics() const { return stats_; }
@@ -77,7 +101,7 @@ class UnsteadyLinearModel {
   double k_, ref_length_;
   std::vector<char> active_;
   HarmonicInfluence influence_;
-  BlockTriangularSolver solver_;
+  BlockTriangularSolverT<Complex> solver_;
   std::vector<Eigen::Vector3d> w_;  // tangency vectors per panel
   std::vector<Eigen::Matrix3d> inverse_frames_;  // [w; t1; t2]^-1 per panel
   std::vector<MotionField> motions_;

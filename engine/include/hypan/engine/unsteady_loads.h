@@ -27,6 +27,17 @@ std::complex<double> GeneralizedForce(const Panels& panels, std::span<const std:
                                       const MotionField& mode_i, const LoadReference& ref,
                                       const std::vector<bool>& include = {});
 
+// The weights g of the loads as Σ_i g_i Cp_i (for UnsteadyLinearModel::Functionals): the six
+// body-axis coefficients in the order CN, CA, CY, Cm, Cn, Cl (IntegrateLoads's sums, the mirror
+// image of a half body included), a component's hinge moment (HingeMoment's), and a mode's
+// generalized force (GeneralizedForce's).
+std::vector<std::vector<double>> LoadWeights(const Panels& panels, const LoadReference& ref,
+                                             const std::vector<bool>& include = {});
+std::vector<double> HingeMomentWeights(const Panels& panels, int component, const Eigen::Vector3d& hinge,
+                                       const LoadReference& ref);
+std::vector<double> GeneralizedForceWeights(const Panels& panels, const MotionField& mode_i, const LoadReference& ref,
+                                            const std::vector<bool>& include = {});
+
 // From the loads per unit pitch θ (about the pivot) and per unit plunge ζ = Z/L_ref at reduced
 // frequency k > 0 (rates per q L_ref / V):
 //   C/θ = C_α - k² C_q̇ + ik (C_q + C_α̇),   C/ζ = -ik (C_α + ik C_α̇),
