@@ -14,7 +14,7 @@ add_library(hypan::batch ALIAS hypan_batch)
 target_include_directories(hypan_batch PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(hypan_batch
   PUBLIC hypan::engine nlohmann_json::nlohmann_json
-  PRIVATE hypan::options fmt::fmt tomlplusplus::tomlplusplus hdf5::hdf5 MPI::MPI_C)
+  PRIVATE hypan::options fmt::fmt tomlplusplus::tomlplusplus hdf5::hdf5 MPI::MPI_C OpenMP::OpenMP_CXX)
 
 add_executable(hypan cmd/hypan_main.cpp)
 target_include_directories(hypan PRIVATE ${CMAKE_BINARY_DIR}/generated)

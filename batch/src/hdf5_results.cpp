@@ -405,6 +405,42 @@ void ReadResultTables(hid_t file, const std::string& what, std::vector<CaseResul
   ReadMotions(file, cases);
 }
 
+// Complex values as the compound {r, i} (h5py reads it as complex128).
+hid_t ComplexType() {
+  const hid_t t = H5Tcreate(H5T_COMPOUND, sizeof(std::complex<double>));
+  H5Tinsert(t, "r", 0, H5T_NATIVE_DOUBLE);
+  H5Tinsert(t, "i", sizeof(double), H5T_NATIVE_DOUBLE);
+  return t;
+}
+
+// [case, motion, panel] complex Cp of a group's k > 0 cases.
+void WriteMotionCp(hid_t where, const std::string& name, const GroupResult& g) {
+  const std::size_t motions = g.cases.empty() ? 0 : g.cases.front().motions.size();
+  const hsize_t dims[3] = {g.cp_motions.size(), motions, motions ? g.cp_motions.front().size() / motions : 0};
+  std::vector<std::complex<double>> flat;
+  for (const auto& row : g.cp_motions) flat.insert(flat.end(), row.begin(), row.end());
+  const Id type(ComplexType(), H5Tclose, "complex type");
+  const Id space(H5Screate_simple(3, dims, nullptr), H5Sclose, "dataspace");
+  const Id set(H5Dcreate2(where, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose,
+               "create " + name);
+  if (!flat.empty()) Check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, flat.data()), "write " + name);
+}
+
+void ReadMotionCp(hid_t file, GroupResult& g) {
+  if (H5Lexists(file, "cp_motions", H5P_DEFAULT) <= 0) return;
+  const Id set(H5Dopen2(file, "cp_motions", H5P_DEFAULT), H5Dclose, "open cp_motions");
+  const Id space(H5Dget_space(set), H5Sclose, "dataspace");
+  hsize_t dims[3] = {0, 0, 0};
+  H5Sget_simple_extent_dims(space, dims, nullptr);
+  std::vector<std::complex<double>> flat(dims[0] * dims[1] * dims[2]);
+  const Id type(ComplexType(), H5Tclose, "complex type");
+  if (!flat.empty()) Check(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, flat.data()), "read cp_motions");
+  const std::size_t row = dims[1] * dims[2];
+  for (hsize_t i = 0; i < dims[0]; ++i)
+    g.cp_motions.emplace_back(flat.begin() + static_cast<std::ptrdiff_t>(i * row),
+                              flat.begin() + static_cast<std::ptrdiff_t>((i + 1) * row));
+}
+
 std::vector<double> Flatten(const std::vector<std::vector<double>>& m) {
   std::vector<double> out;
   for (const auto& row : m) out.insert(out.end(), row.begin(), row.end());
@@ -419,6 +455,7 @@ void WriteGroupPart(const std::string& path, const GroupResult& g, bool has_hing
     WriteGroupTables(file, g, has_hinge);
     if (!g.cp.empty())
       WriteMatrix(file, "cp", H5T_NATIVE_DOUBLE, Flatten(g.cp).data(), g.cp.size(), g.cp.front().size());
+    if (!g.cp_motions.empty()) WriteMotionCp(file, "cp_motions", g);
   });
 }
 
@@ -439,6 +476,7 @@ GroupResult ReadGroupPart(const std::string& path) {
       g.cp.emplace_back(flat.begin() + static_cast<std::ptrdiff_t>(i * dims[1]),
                         flat.begin() + static_cast<std::ptrdiff_t>((i + 1) * dims[1]));
   }
+  ReadMotionCp(file, g);
   return g;
 }
 
@@ -468,6 +506,29 @@ void WriteResultsFile(const std::string& path, const ResultsFile& r) {
         if (i < r.group_body.size()) NumberAttribute(set, "body", static_cast<double>(r.group_body[i]));
       }
       first += g.cases.size();
+    }
+    // /cp_motions/group_NNNN: [case, motion, panel] complex {r, i} of the group's k > 0 cases.
+    const bool any_motion_cp =
+        std::any_of(r.groups.begin(), r.groups.end(), [](const GroupResult& g) { return !g.cp_motions.empty(); });
+    if (any_motion_cp) {
+      const Id cm(H5Gcreate2(file, "cp_motions", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "group cp_motions");
+      std::size_t first_case = 0;
+      for (std::size_t i = 0; i < r.groups.size(); ++i) {
+        const GroupResult& g = r.groups[i];
+        if (!g.cp_motions.empty()) {
+          const std::string name = fmt::format("group_{:04d}", i);
+          WriteMotionCp(cm, name, g);
+          const Id set(H5Dopen2(cm, name.c_str(), H5P_DEFAULT), H5Dclose, "open " + name);
+          NumberAttribute(set, "first_case", static_cast<double>(first_case));
+          NumberAttribute(set, "mach", g.derivatives.empty() ? 0.0 : g.derivatives.front().mach);
+          NumberAttribute(set, "k", g.derivatives.empty() ? 0.0 : g.derivatives.front().k);
+          std::string names;
+          for (const auto& m : g.cases.front().motions) names += (names.empty() ? "" : ",") + m.name;
+          StringAttribute(set, "motions", names);
+          if (i < r.group_body.size()) NumberAttribute(set, "body", static_cast<double>(r.group_body[i]));
+        }
+        first_case += g.cases.size();
+      }
     }
     const Id geo(H5Gcreate2(file, "geometry", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "group geometry");
     for (std::size_t b = 0; b < r.meshes.size(); ++b) {

@@ -9,6 +9,7 @@
 
 namespace hypan::batch {
 
+// Rank 0's window holds two counters: [0] groups claimed, [1] groups finished.
 struct MpiSession::Window {
   MPI_Win win = MPI_WIN_NULL;
   long long* counter = nullptr;
@@ -22,9 +23,9 @@ std::unique_ptr<MpiSession> MpiSession::StartIfLaunched(int& argc, char**& argv)
   MPI_Comm_rank(MPI_COMM_WORLD, &s->rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &s->size_);
   s->window_ = std::make_unique<Window>();
-  const MPI_Aint bytes = s->rank_ == 0 ? static_cast<MPI_Aint>(sizeof(long long)) : 0;
+  const MPI_Aint bytes = s->rank_ == 0 ? static_cast<MPI_Aint>(2 * sizeof(long long)) : 0;
   MPI_Win_allocate(bytes, sizeof(long long), MPI_INFO_NULL, MPI_COMM_WORLD, &s->window_->counter, &s->window_->win);
-  if (s->rank_ == 0) *s->window_->counter = 0;
+  if (s->rank_ == 0) s->window_->counter[0] = s->window_->counter[1] = 0;
   MPI_Barrier(MPI_COMM_WORLD);
   MPI_Win_lock_all(0, s->window_->win);
   return s;
@@ -44,13 +45,16 @@ SweepTeam MpiSession::Team() {
   t.size = size_;
   t.barrier = [] { MPI_Barrier(MPI_COMM_WORLD); };
   MPI_Win win = window_->win;
-  t.claim = [win] {
+  // Atomically adds one to rank 0's counter `slot`; returns its previous value.
+  auto add = [win](MPI_Aint slot) {
     const long long one = 1;
     long long got = -1;
-    MPI_Fetch_and_op(&one, &got, MPI_LONG_LONG, 0, 0, MPI_SUM, win);
+    MPI_Fetch_and_op(&one, &got, MPI_LONG_LONG, 0, slot, MPI_SUM, win);
     MPI_Win_flush(0, win);
     return got;
   };
+  t.claim = [add] { return add(0); };
+  t.finish = [add] { return add(1) + 1; };
   t.any = [](bool mine) {
     int in = mine ? 1 : 0, out = 0;
     MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_LOR, MPI_COMM_WORLD);

@@ -293,6 +293,11 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
                 if (hinged >= 0) ml.Ch = engine::ComplexHingeMoment(panels, cps[m], hinged, hinge, ref);
                 r.motions.push_back(ml);
               }
+              if (options.keep_cp) {
+                std::vector<std::complex<double>> flat;
+                for (const auto& c : cps) flat.insert(flat.end(), c.begin(), c.end());
+                out.motion_cp.push_back(std::move(flat));
+              }
               r.gaf.assign(motions.size(), std::vector<std::complex<double>>(motions.size()));
               for (std::size_t i = 0; i < motions.size(); ++i)
                 for (std::size_t j = 0; j < motions.size(); ++j)

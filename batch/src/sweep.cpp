@@ -1,6 +1,8 @@
 #include "hypan/batch/sweep.h"
 
+#include <atomic>
 #include <chrono>
+#include <exception>
 #include <ctime>
 #include <optional>
 #include <filesystem>
@@ -10,6 +12,7 @@
 #include <unistd.h>
 
 #include <fmt/format.h>
+#include <omp.h>
 
 #include "hypan/batch/cone_cases.h"
 #include "hypan/batch/hdf5_results.h"
@@ -42,11 +45,17 @@ struct Group {
   double mach, k;
 };
 
+// Below this many panels one group leaves the threads idle much of the time (a 1,000-panel
+// steady group takes ~70 ms on 2 threads, mostly in serial phases), so groups run side by side.
+constexpr std::size_t kConcurrentGroupMaxPanels = 1500;
+
 GroupResult RunGroup(const Job& job, const BodyVariant& body, const Group& g,
                      const std::function<void(const std::string&)>& log) {
   Job one = JobForBody(job, body);
   one.flow.mach = {g.mach};
   one.flow.k = {g.k};
+  // A k = 0 group of a harmonic job still reports the k -> 0 damping derivatives.
+  if (job.Unsteady()) one.motion.present = true;
   RunResult r;
   if (IsConeModel(job.method.model)) {
     r = RunConeJob(one);
@@ -57,9 +66,22 @@ GroupResult RunGroup(const Job& job, const BodyVariant& body, const Group& g,
     r = RunPanelJob(one, o);
   }
   TagBody(r, body);
-  GroupResult out{std::move(r.cases), std::move(r.derivatives), {}};
+  GroupResult out{std::move(r.cases), std::move(r.derivatives), {}, {}};
   for (auto& f : r.cp_fields) out.cp.push_back(std::move(f.cp));
+  out.cp_motions = std::move(r.motion_cp);
   return out;
+}
+
+// Groups run side by side (one thread each) when each is too small to use the threads well:
+// a single process (MPI members claim from a shared counter on the main thread only), several
+// groups, and a panel model on few panels or a cone model.
+bool ConcurrentGroups(const Job& job, const std::vector<engine::BodySurface>& surfaces, const SweepTeam& team,
+                      std::size_t pending) {
+  if (team.size > 1 || pending < 2 || omp_get_max_threads() < 2) return false;
+  if (IsConeModel(job.method.model)) return true;
+  std::size_t panels = 0;
+  for (const auto& s : surfaces) panels = std::max(panels, s.mesh.triangles.size());
+  return panels <= kConcurrentGroupMaxPanels;
 }
 
 }  // namespace
@@ -131,21 +153,54 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
   prog.groups_total = pending.size();
   prog.cases_total = pending.size() * per_group;
   bool stopped = false;
-  while (!(opt.stop && opt.stop->load())) {
-    const long long c = claim();
-    if (c < 0 || static_cast<std::size_t>(c) >= pending.size()) break;
-    const std::size_t i = pending[static_cast<std::size_t>(c)];
-    done[i] = RunGroup(job, bodies[groups[i].body], groups[i], opt.log);
+  // Checkpoints a finished group and reports progress (one thread at a time).
+  auto finish = [&](std::size_t i, GroupResult&& g) {
+    done[i] = std::move(g);
     WriteGroupPart(part_of(i), done[i], has_hinge);
     have[i] = true;
     ++outcome.groups_run;
-    // With several members the shared counter is the global measure: groups claimed so far.
-    prog.groups_done = team.size > 1 ? static_cast<std::size_t>(c) + 1 : prog.groups_done + 1;
+    // With several members a shared counter of finished groups is the global measure.
+    prog.groups_done = team.finish ? static_cast<std::size_t>(team.finish()) : prog.groups_done + 1;
     prog.cases_done = prog.groups_done * per_group;
     prog.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     prog.cases_per_s = prog.cases_done / std::max(prog.elapsed_s, 1e-9);
     prog.eta_s = (prog.cases_total - prog.cases_done) / std::max(prog.cases_per_s, 1e-9);
     if (opt.progress && team.rank == 0) opt.progress(prog);
+  };
+  if (ConcurrentGroups(job, surfaces, team, pending.size())) {
+    // Small groups: one per thread, each run single-threaded (OpenMP regions inside do not nest);
+    // the HDF5 library is not thread-safe, so checkpoints are written one at a time.
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> failed{false};
+    std::exception_ptr failure;
+    const int levels = omp_get_max_active_levels();
+    omp_set_max_active_levels(1);
+#pragma omp parallel
+    {
+      for (;;) {
+        if ((opt.stop && opt.stop->load()) || failed) break;
+        const std::size_t c = next++;
+        if (c >= pending.size()) break;
+        const std::size_t i = pending[c];
+        try {
+          GroupResult g = RunGroup(job, bodies[groups[i].body], groups[i], opt.log);
+#pragma omp critical(hypan_sweep_checkpoint)
+          finish(i, std::move(g));
+        } catch (...) {
+#pragma omp critical(hypan_sweep_failure)
+          if (!failed.exchange(true)) failure = std::current_exception();
+        }
+      }
+    }
+    omp_set_max_active_levels(levels);
+    if (failure) std::rethrow_exception(failure);
+  } else {
+    while (!(opt.stop && opt.stop->load())) {
+      const long long c = claim();
+      if (c < 0 || static_cast<std::size_t>(c) >= pending.size()) break;
+      const std::size_t i = pending[static_cast<std::size_t>(c)];
+      finish(i, RunGroup(job, bodies[groups[i].body], groups[i], opt.log));
+    }
   }
   stopped = opt.stop && opt.stop->load();
   barrier();

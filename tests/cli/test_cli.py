@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The command-line contract of `hypan`, exercised as a user would (run by ctest)."""
 import json
+import os
 import subprocess
 import sys
 import tempfile
@@ -246,6 +247,7 @@ class Cli(unittest.TestCase):
 
     def test_harmonic_job_json_hdf5_and_mode_files(self):
         import h5py
+        import numpy as np
         body = ('[body]\nkind = "bent-nose"\nnose_length = 3\ndiameter = 1\ncylinder_length = 3\n'
                 'nose_deflection_deg = 2\naxial_panels = 12\ncircumferential_panels = 12\n')
         with tempfile.TemporaryDirectory() as d:
@@ -303,6 +305,37 @@ class Cli(unittest.TestCase):
                 self.assertEqual(row["CN_re"], c["motions"]["pitch"]["CN"]["re"])
                 self.assertEqual(row["Ch_im"], c["motions"]["pitch"]["Ch"]["im"])
                 self.assertEqual(len(f["gaf"]), 2 * 9)
+                import pandas as pd
+                self.assertEqual(len(pd.read_hdf(out, "motions")), 6)  # flat columns: pandas reads them
+                # The motions' complex panel Cp, [case, motion, panel] as {r, i}: integrated over the
+                # forebody it gives the motion loads of /motions.
+                cm = f["cp_motions/group_0001"]
+                self.assertEqual(cm.dtype, np.complex128)
+                self.assertEqual(cm.attrs["motions"], "pitch,plunge,vpitch")
+                self.assertEqual(cm.attrs["first_case"], 2)
+                g = f["geometry"]
+                names = g.attrs["component_names"].split(",")
+                fore = np.array([names[c] != "base" for c in g["components"][:, 0]])
+                a, nz = g["areas"][:, 0], g["normals"][:, 2]
+                cn = -(cm[0, 0, :] * a * nz)[fore].sum() / j["reference"]["area"]
+                self.assertAlmostEqual(cn.real, c["motions"]["pitch"]["CN"]["re"], places=10)
+                self.assertAlmostEqual(cn.imag, c["motions"]["pitch"]["CN"]["im"], places=10)
+            # Without [motion] (pitch and plunge by default), a k = 0 group of a sweep with k > 0
+            # still carries the k -> 0 derivatives; groups run side by side (small body) or one
+            # thread at a time give the same file.
+            job2 = Path(d) / "j2.toml"
+            job2.write_text(body + '[flow]\nmach = [1.8, 2.2, 2.6]\nk = [0, 0.2]\n')
+            outs = []
+            for name, env in (("c.h5", {}), ("s.h5", {"OMP_NUM_THREADS": "1"})):
+                outs.append(Path(d) / name)
+                p = subprocess.run([HYPAN, "run", str(job2), "--out", str(outs[-1]), "--quiet"], capture_output=True,
+                                   text=True, timeout=120, env={**os.environ, **env})
+                self.assertEqual(p.returncode, 0, p.stderr)
+            with h5py.File(outs[0]) as a, h5py.File(outs[1]) as b:
+                self.assertEqual(a["derivatives"]["k_eval"][0], 0.001)
+                self.assertNotEqual(a["derivatives"]["CN_q"][0], 0.0)
+                for t in ["cases", "derivatives", "motions", "gaf"]:
+                    self.assertTrue((a[t][...] == b[t][...]).all(), t)
             # A bad mode file stops the job with its file and line (exit 2).
             (Path(d) / "pitch.csv").write_text("vertex,dx,dy,dz\n0,1,2\n")
             p = run("run", str(job))

@@ -3,6 +3,7 @@
 // per-group part files a sweep checkpoints into. Readable as-is by h5py (structured arrays) and
 // pandas.read_hdf (fixed-length strings, plain compound tables).
 #include <cstddef>
+#include <complex>
 #include <map>
 #include <string>
 #include <vector>
@@ -18,6 +19,7 @@ struct GroupResult {
   std::vector<CaseResult> cases;
   std::vector<DerivativeRow> derivatives;
   std::vector<std::vector<double>> cp;
+  std::vector<std::vector<std::complex<double>>> cp_motions;  // per k > 0 case: [motion][panel]
 };
 
 // Messages longer than this are cut (the strings are fixed-length for pandas).

@@ -69,6 +69,8 @@ struct RunResult {
   std::vector<DerivativeRow> derivatives;
   double reference_area = 0, reference_length = 0;
   std::vector<CpField> cp_fields;  // filled when asked for
+  // With keep_cp, per k > 0 case: every motion's complex panel Cp, motion-major ([motion][panel]).
+  std::vector<std::vector<std::complex<double>>> motion_cp;
 };
 
 // A case row holding its inputs; failed with the reason of its (mach, k) row when that failed.

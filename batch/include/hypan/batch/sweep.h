@@ -23,6 +23,7 @@ struct SweepTeam {
   int rank = 0, size = 1;
   std::function<void()> barrier;      // every member's part files are on disk after it
   std::function<long long()> claim;   // the next index into the pending groups, shared counter
+  std::function<long long()> finish;  // counts one finished group; returns the total so far
   std::function<bool(bool)> any;      // logical OR over the members
 };
 
