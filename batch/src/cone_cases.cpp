@@ -50,6 +50,7 @@ RunResult RunConeJob(const Job& job) {
 
   for (double mach : job.flow.mach) {
     for (double k : job.flow.k) {
+      if (job.flow.AnglesOf(mach, k).empty()) continue;  // an explicit case list without this pair
       ConeCoefficients cc;
       DerivativeRow d;
       d.mach = mach;
@@ -65,8 +66,8 @@ RunResult RunConeJob(const Job& job) {
         d.message = e.what();
       }
       out.derivatives.push_back(d);
-      for (double alpha_deg : job.flow.alpha_deg) {
-        for (double beta_deg : job.flow.beta_deg) {
+      for (const auto& [alpha_deg, beta_deg] : job.flow.AnglesOf(mach, k)) {
+        {
           CaseResult r = StartCase(mach, alpha_deg, beta_deg, k, d);
           if (r.status != "ok") {
             out.cases.push_back(r);

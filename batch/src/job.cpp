@@ -66,6 +66,10 @@ class Reader {
     for (const auto& [name, _] : ValidKeys()) tables.push_back(name);
     for (const auto& [key, node] : root) {
       const std::string k(key.str());
+      if (k == "case") {  // [[case]]: an array of tables, checked where it is read
+        if (!node.is_array_of_tables()) Fail(node.source(), "'case' must be [[case]] tables");
+        continue;
+      }
       const auto it = ValidKeys().find(k);
       if (it == ValidKeys().end())
         Fail(key.source(), fmt::format("unknown table [{}]; did you mean [{}]?", k, Nearest(k, tables)));
@@ -334,6 +338,18 @@ const std::vector<std::string>& KnownPressureRules() {
 
 bool IsConeModel(const std::string& model) { return model.rfind("cone-", 0) == 0; }
 
+std::vector<std::pair<double, double>> FlowSpec::AnglesOf(double mach_value, double k_value) const {
+  std::vector<std::pair<double, double>> out;
+  if (cases.empty()) {
+    for (double a : alpha_deg)
+      for (double b : beta_deg) out.emplace_back(a, b);
+    return out;
+  }
+  for (const ExplicitCase& c : cases)
+    if (c.mach == mach_value && c.k == k_value) out.emplace_back(c.alpha_deg, c.beta_deg);
+  return out;
+}
+
 bool Job::Unsteady() const {
   return motion.present || std::any_of(flow.k.begin(), flow.k.end(), [](double k) { return k > 0; });
 }
@@ -356,9 +372,55 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
   ParseBody(r, *body, job.body, job.body_sweep);
 
   const toml::table* flow = root["flow"].as_table();
-  if (!flow && purpose == JobPurpose::kGeometry) return job;
-  if (!flow) throw JobError(fmt::format("{}: missing table [flow]", source_name));
-  if (const auto* n = flow->get("mach")) {
+  const toml::array* explicit_cases = root["case"].as_array();
+  if (!flow && !explicit_cases && purpose == JobPurpose::kGeometry) return job;
+  if (!flow && !explicit_cases) throw JobError(fmt::format("{}: missing table [flow] (or [[case]] tables)", source_name));
+  static const toml::table kEmpty;
+  if (!flow) flow = &kEmpty;
+  if (explicit_cases) {
+    for (const char* key : {"mach", "alpha_deg", "beta_deg", "k"})
+      if (const auto* n = flow->get(key))
+        r.Fail(n->source(), fmt::format("[[case]] tables list the cases: '{}' cannot also be swept in [flow]", key));
+    for (const auto& e : *explicit_cases) {
+      const toml::table& t = *e.as_table();
+      ExplicitCase c;
+      bool has_mach = false;
+      for (const auto& [key, node] : t) {
+        const std::string k(key.str());
+        const double v = r.Number(node, k);
+        auto check = [&](bool ok, const char* what) {
+          if (!ok) r.Fail(node.source(), fmt::format("'{}' = {}: {}", k, v, what));
+        };
+        if (k == "mach") {
+          check(v > 1.0, "Mach number must be > 1");
+          c.mach = v;
+          has_mach = true;
+          if (job.flow.mach_location.empty())
+            job.flow.mach_location =
+                fmt::format("{}:{}:{}", source_name, node.source().begin.line, node.source().begin.column);
+        } else if (k == "alpha_deg" || k == "beta_deg") {
+          check(std::abs(v) < 90.0, "|angle| must be < 90 deg");
+          (k == "alpha_deg" ? c.alpha_deg : c.beta_deg) = v;
+        } else if (k == "k") {
+          check(v >= 0.0 && v <= 50.0, "reduced frequency must be in [0, 50]");
+          c.k = v;
+        } else {
+          r.Fail(key.source(), fmt::format("unknown key '{}' in [[case]]; did you mean '{}'?", k,
+                                           Nearest(k, {"mach", "alpha_deg", "beta_deg", "k"})));
+        }
+      }
+      if (!has_mach) r.Fail(t.source(), "a [[case]] needs 'mach'");
+      job.flow.cases.push_back(c);
+    }
+    if (job.flow.cases.empty()) r.Fail(explicit_cases->source(), "no [[case]] given");
+    job.flow.mach.clear();
+    job.flow.k.clear();
+    for (const ExplicitCase& c : job.flow.cases) {
+      if (std::find(job.flow.mach.begin(), job.flow.mach.end(), c.mach) == job.flow.mach.end())
+        job.flow.mach.push_back(c.mach);
+      if (std::find(job.flow.k.begin(), job.flow.k.end(), c.k) == job.flow.k.end()) job.flow.k.push_back(c.k);
+    }
+  } else if (const auto* n = flow->get("mach")) {
     job.flow.mach = r.Sweep(*n, "mach");
     job.flow.mach_location = fmt::format("{}:{}:{}", source_name, n->source().begin.line, n->source().begin.column);
     RequireAll(r, *n, job.flow.mach, "mach", [](double m) { return m > 1.0; }, "Mach number must be > 1");

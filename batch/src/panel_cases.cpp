@@ -128,6 +128,9 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
   };
 
   for (double mach : job.flow.mach) {
+    if (std::none_of(job.flow.k.begin(), job.flow.k.end(),
+                     [&](double k) { return !job.flow.AnglesOf(mach, k).empty(); }))
+      continue;  // an explicit case list without this Mach number
     std::optional<engine::SteadyLinearModel> model;
     DerivativeRow steady_row;
     steady_row.mach = mach;
@@ -156,6 +159,7 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
                               st.blocks.largest_block, Seconds(start)));
     }
     for (double k : job.flow.k) {
+      if (job.flow.AnglesOf(mach, k).empty()) continue;
       DerivativeRow d = steady_row;
       d.k = k;
       std::unique_ptr<engine::UnsteadyLinearModel> um;
@@ -208,8 +212,8 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
       const double vacuum_cp = kernels::VacuumCp(mach, job.flow.gamma);
       const auto cases_start = std::chrono::steady_clock::now();
       const std::size_t cases_before = out.cases.size();
-      for (double alpha_deg : job.flow.alpha_deg) {
-        for (double beta_deg : job.flow.beta_deg) {
+      for (const auto& [alpha_deg, beta_deg] : job.flow.AnglesOf(mach, k)) {
+        {
           CaseResult r = StartCase(mach, alpha_deg, beta_deg, k, d);
           if (r.status != "ok") {
             out.cases.push_back(r);

@@ -103,8 +103,8 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
   std::vector<Group> groups;
   for (std::size_t b = 0; b < bodies.size(); ++b)
     for (double m : job.flow.mach)
-      for (double k : job.flow.k) groups.push_back({b, m, k});
-  const std::size_t per_group = job.flow.alpha_deg.size() * job.flow.beta_deg.size();
+      for (double k : job.flow.k)
+        if (!job.flow.AnglesOf(m, k).empty()) groups.push_back({b, m, k});
   auto mine = [&](std::size_t g) { return static_cast<int>(g % static_cast<std::size_t>(opt.shards)) == opt.shard; };
   auto part_of = [&](std::size_t g) { return PartsFolder(opt.out) + fmt::format("/group_{:04d}.h5", g); };
 
@@ -151,7 +151,7 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
 
   SweepProgress prog;
   prog.groups_total = pending.size();
-  prog.cases_total = pending.size() * per_group;
+  for (std::size_t i : pending) prog.cases_total += job.flow.AnglesOf(groups[i].mach, groups[i].k).size();
   bool stopped = false;
   // Checkpoints a finished group and reports progress (one thread at a time).
   auto finish = [&](std::size_t i, GroupResult&& g) {
@@ -161,7 +161,8 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
     ++outcome.groups_run;
     // With several members a shared counter of finished groups is the global measure.
     prog.groups_done = team.finish ? static_cast<std::size_t>(team.finish()) : prog.groups_done + 1;
-    prog.cases_done = prog.groups_done * per_group;
+    // Cases per group can differ (explicit case lists): scale by the mean.
+    prog.cases_done = prog.groups_total ? prog.cases_total * prog.groups_done / prog.groups_total : 0;
     prog.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     prog.cases_per_s = prog.cases_done / std::max(prog.elapsed_s, 1e-9);
     prog.eta_s = (prog.cases_total - prog.cases_done) / std::max(prog.cases_per_s, 1e-9);

@@ -348,6 +348,26 @@ class Cli(unittest.TestCase):
             self.assertEqual(p.returncode, 4, p.stderr)
             self.assertIn("symmetric", json.loads(p.stdout)["derivatives"][0]["message"])
 
+    def test_explicit_case_list_in_json_and_hdf5(self):
+        import h5py
+        name = self.write_job('[body]\nhalf_angle_deg = 10\naxial_panels = 10\ncircumferential_panels = 12\n'
+                              '[[case]]\nmach = 2\nalpha_deg = 2\n[[case]]\nmach = 3\nalpha_deg = 4\nbeta_deg = 1\n'
+                              '[[case]]\nmach = 2\nalpha_deg = 5\nk = 0.2\n')
+        p = run("run", name, "--json")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        j = json.loads(p.stdout)
+        self.assertEqual([(c["mach"], c["alpha_deg"], c["beta_deg"], c["k"]) for c in j["cases"]],
+                         [(2, 2, 0, 0), (2, 5, 0, 0.2), (3, 4, 1, 0)])
+        self.assertEqual([(d["mach"], d["k"]) for d in j["derivatives"]], [(2, 0), (2, 0.2), (3, 0)])
+        self.assertIn("pitch", j["cases"][1]["motions"])
+        with tempfile.TemporaryDirectory() as d:
+            out = Path(d) / "e.h5"
+            self.assertEqual(run("run", name, "--out", str(out), "--quiet").returncode, 0)
+            with h5py.File(out) as f:
+                self.assertEqual(len(f["cases"]), 3)
+                self.assertEqual(f["meta"].attrs["groups_total"], 3)
+                self.assertEqual(f["cases"]["CN"][2], j["cases"][2]["CN"])
+
     def test_killed_run_resumes_to_the_same_file(self):
         import h5py
         import signal

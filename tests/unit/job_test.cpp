@@ -71,6 +71,25 @@ TEST(Job, SubsonicMachIsRejectedAtItsLine) {
   EXPECT_NE(e.find("must be > 1"), std::string::npos) << e;
 }
 
+TEST(Job, ExplicitCaseListsReplaceTheCrossProduct) {
+  const Job j = ParseJobText("[body]\nhalf_angle_deg = 5\n[[case]]\nmach = 2\nalpha_deg = 3\n[[case]]\nmach = 2.5\n"
+                             "k = 0.1\n[[case]]\nmach = 2\nalpha_deg = -1\nbeta_deg = 2\n",
+                             "job.toml");
+  ASSERT_EQ(j.flow.cases.size(), 3u);
+  EXPECT_EQ(j.flow.mach, (std::vector<double>{2.0, 2.5}));
+  EXPECT_EQ(j.flow.k, (std::vector<double>{0.0, 0.1}));
+  EXPECT_EQ(j.flow.AnglesOf(2.0, 0.0), (std::vector<std::pair<double, double>>{{3.0, 0.0}, {-1.0, 2.0}}));
+  EXPECT_TRUE(j.flow.AnglesOf(2.0, 0.1).empty());  // no such case: no group
+  EXPECT_EQ(j.flow.AnglesOf(2.5, 0.1).size(), 1u);
+  EXPECT_NE(j.flow.mach_location.find("job.toml:4:"), std::string::npos);
+  EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n[[case]]\nalpha_deg = 2\n").find("needs 'mach'"), std::string::npos);
+  EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n[[case]]\nmach = 2\nk = 99\n").find("job.toml:5:"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n[flow]\nalpha_deg = 1\n[[case]]\nmach = 2\n").find("cannot also"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\ncase = 3\n").find("unknown key"), std::string::npos);
+}
+
 TEST(Job, OtherValidationErrors) {
   EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 95\n[flow]\nmach = 2\n").find("(0, 90)"), std::string::npos);
   EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n").find("[flow]"), std::string::npos);

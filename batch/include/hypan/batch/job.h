@@ -17,6 +17,11 @@ class JobError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// One case of an explicit list ([[case]] tables), instead of the [flow] cross product.
+struct ExplicitCase {
+  double mach = 0, alpha_deg = 0, beta_deg = 0, k = 0;
+};
+
 struct FlowSpec {
   std::vector<double> mach;
   std::string mach_location;  // "FILE:LINE:COL" of the mach key, for messages about a Mach number
@@ -24,6 +29,13 @@ struct FlowSpec {
   std::vector<double> beta_deg{0.0};
   std::vector<double> k{0.0};
   double gamma = 1.4;
+  // [[case]] tables: then mach and k hold their distinct values (first appearance order) and
+  // the angles of a (mach, k) group are its listed cases.
+  std::vector<ExplicitCase> cases;
+
+  // The (alpha_deg, beta_deg) of the (mach, k) group, in case order: the cross product of the
+  // sweeps, or the explicit cases of that group (possibly none).
+  std::vector<std::pair<double, double>> AnglesOf(double mach_value, double k_value) const;
 };
 
 struct ReferenceSpec {
