@@ -22,6 +22,7 @@ add_library(hypan_engine STATIC
   src/motion.cpp
   src/unsteady_linear.cpp
   src/unsteady_loads.cpp
+  src/equivalent_mach.cpp
 )
 add_library(hypan::engine ALIAS hypan_engine)
 target_include_directories(hypan_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

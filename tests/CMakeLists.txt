@@ -46,7 +46,8 @@ hypan_add_gtest(cone_validation_tests validation
   validation/block_solver_test.cpp)
 hypan_add_gtest(panel_validation_tests validation
   validation/steady_linear_test.cpp
-  validation/unsteady_linear_test.cpp)
+  validation/unsteady_linear_test.cpp
+  validation/equivalent_mach_test.cpp)
 
 # The command line, exercised as a user would (exit codes, stdout/stderr, JSON keys).
 add_test(NAME cli_contract
