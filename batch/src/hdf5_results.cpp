@@ -489,6 +489,16 @@ void WriteResultsFile(const std::string& path, const ResultsFile& r) {
       all.derivatives.insert(all.derivatives.end(), g.derivatives.begin(), g.derivatives.end());
     }
     WriteGroupTables(file, all, r.has_hinge);
+    // first_case (the group's first row of /cases), mach, k and body of a group's dataset.
+    auto group_attributes = [&](hid_t set, std::size_t i, std::size_t first_case) {
+      const GroupResult& g = r.groups[i];
+      NumberAttribute(set, "first_case", static_cast<double>(first_case));
+      if (!g.derivatives.empty()) {
+        NumberAttribute(set, "mach", g.derivatives.front().mach);
+        NumberAttribute(set, "k", g.derivatives.front().k);
+      }
+      if (i < r.group_body.size()) NumberAttribute(set, "body", static_cast<double>(r.group_body[i]));
+    };
     // /cp/group_NNNN: [case, panel] of the group's cases, rows first_case .. first_case + n - 1.
     const Id cp(H5Gcreate2(file, "cp", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "group cp");
     std::size_t first = 0;
@@ -498,12 +508,7 @@ void WriteResultsFile(const std::string& path, const ResultsFile& r) {
         const std::string name = fmt::format("group_{:04d}", i);
         WriteMatrix(cp, name, H5T_NATIVE_DOUBLE, Flatten(g.cp).data(), g.cp.size(), g.cp.front().size());
         const Id set(H5Dopen2(cp, name.c_str(), H5P_DEFAULT), H5Dclose, "open " + name);
-        NumberAttribute(set, "first_case", static_cast<double>(first));
-        if (!g.derivatives.empty()) {
-          NumberAttribute(set, "mach", g.derivatives.front().mach);
-          NumberAttribute(set, "k", g.derivatives.front().k);
-        }
-        if (i < r.group_body.size()) NumberAttribute(set, "body", static_cast<double>(r.group_body[i]));
+        group_attributes(set, i, first);
       }
       first += g.cases.size();
     }
@@ -519,13 +524,10 @@ void WriteResultsFile(const std::string& path, const ResultsFile& r) {
           const std::string name = fmt::format("group_{:04d}", i);
           WriteMotionCp(cm, name, g);
           const Id set(H5Dopen2(cm, name.c_str(), H5P_DEFAULT), H5Dclose, "open " + name);
-          NumberAttribute(set, "first_case", static_cast<double>(first_case));
-          NumberAttribute(set, "mach", g.derivatives.empty() ? 0.0 : g.derivatives.front().mach);
-          NumberAttribute(set, "k", g.derivatives.empty() ? 0.0 : g.derivatives.front().k);
+          group_attributes(set, i, first_case);
           std::string names;
           for (const auto& m : g.cases.front().motions) names += (names.empty() ? "" : ",") + m.name;
           StringAttribute(set, "motions", names);
-          if (i < r.group_body.size()) NumberAttribute(set, "body", static_cast<double>(r.group_body[i]));
         }
         first_case += g.cases.size();
       }

@@ -350,9 +350,6 @@ std::vector<std::pair<double, double>> FlowSpec::AnglesOf(double mach_value, dou
   return out;
 }
 
-bool Job::Unsteady() const {
-  return motion.present || std::any_of(flow.k.begin(), flow.k.end(), [](double k) { return k > 0; });
-}
 
 Job ParseJobText(const std::string& text, const std::string& source_name, JobPurpose purpose) {
   Job job;
@@ -541,6 +538,8 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
     if (job.motion.rigid.empty() && job.motion.modes.empty())
       r.Fail(motion->source(), "[motion] lists no motion (rigid or modes)");
   }
+  job.harmonic =
+      job.motion.present || std::any_of(job.flow.k.begin(), job.flow.k.end(), [](double k) { return k > 0; });
   if (purpose == JobPurpose::kRun && job.Unsteady() && IsConeModel(job.method.model)) {
     const toml::node* where = root["flow"]["k"].node();
     r.Fail(where ? where->source() : root["motion"].node()->source(),

@@ -54,8 +54,6 @@ GroupResult RunGroup(const Job& job, const BodyVariant& body, const Group& g,
   Job one = JobForBody(job, body);
   one.flow.mach = {g.mach};
   one.flow.k = {g.k};
-  // A k = 0 group of a harmonic job still reports the k -> 0 damping derivatives.
-  if (job.Unsteady()) one.motion.present = true;
   RunResult r;
   if (IsConeModel(job.method.model)) {
     r = RunConeJob(one);

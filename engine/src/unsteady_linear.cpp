@@ -141,7 +141,7 @@ UnsteadySurfaceFlow UnsteadyLinearModel::Pressure(const SteadySurfaceFlow& mean,
     const Eigen::Vector3cd v1 = grad[i] - dh.cast<Complex>() - Complex(0, k_) * m.h_hat[i].cast<Complex>();
     const kernels::PressureGradient g =
         kernels::PressureCoefficientGradient(rule, v0.x(), v0.y(), v0.z(), mach, gamma);
-    const double dt = kernels::PressureTimeDerivative(rule, v0.x(), v0.y(), v0.z(), mach, gamma);
+    const double dt = g.d_t;
     out.cp[i] = g.d_u * v1.x() + g.d_v * v1.y() + g.d_w * v1.z() +
                 dt * (time_factor * phi[i] + Complex(0, k_) * m.h_hat[i].dot(V));
   }
@@ -171,7 +171,7 @@ PressureFunctionals UnsteadyLinearModel::Functionals(const SteadySurfaceFlow& me
     if (!active_[i]) continue;
     const Eigen::Vector3d& v0 = mean.perturbation[i];
     const kernels::PressureGradient g = kernels::PressureCoefficientGradient(rule, v0.x(), v0.y(), v0.z(), mach, gamma);
-    const double dt = kernels::PressureTimeDerivative(rule, v0.x(), v0.y(), v0.z(), mach, gamma);
+    const double dt = g.d_t;
     const Eigen::Vector3d a{g.d_u, g.d_v, g.d_w};
     const Eigen::Vector3d pv = inverse_frames_[i].transpose() * a;
     for (std::size_t f = 0; f < m; ++f) {

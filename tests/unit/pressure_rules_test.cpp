@@ -60,12 +60,12 @@ TEST(PressureRules, TimeDerivativeMatchesTheUnsteadyBernoulliEquation) {
       return 2 / (g * M * M) * (std::pow(base, g / (g - 1)) - 1);
     };
     const double fd = (cp(h) - cp(-h)) / (2 * h);
-    EXPECT_NEAR(PressureTimeDerivative(PressureRule::kIsentropic, u, v, w, M, g), fd, 1e-8);
-    EXPECT_NEAR(PressureTimeDerivative(PressureRule::kSecondOrder, u, 0, 0, M, g),
-                PressureTimeDerivative(PressureRule::kIsentropic, u, 0, 0, M, g), 20 * u * u + 1e-12);
+    EXPECT_NEAR(PressureCoefficientGradient(PressureRule::kIsentropic, u, v, w, M, g).d_t, fd, 1e-8);
+    EXPECT_NEAR(PressureCoefficientGradient(PressureRule::kSecondOrder, u, 0, 0, M, g).d_t,
+                PressureCoefficientGradient(PressureRule::kIsentropic, u, 0, 0, M, g).d_t, 20 * u * u + 1e-12);
   }
-  EXPECT_EQ(PressureTimeDerivative(PressureRule::kLinear, 0.1, 0, 0, M, g), -2.0);
-  EXPECT_EQ(PressureTimeDerivative(PressureRule::kIsentropic, 2.0, 0, 0, M, g), 0.0);  // vacuum
+  EXPECT_EQ(PressureCoefficientGradient(PressureRule::kLinear, 0.1, 0, 0, M, g).d_t, -2.0);
+  EXPECT_EQ(PressureCoefficientGradient(PressureRule::kIsentropic, 2.0, 0, 0, M, g).d_t, 0.0);  // vacuum
 }
 
 }  // namespace

@@ -194,8 +194,7 @@ TEST(UnsteadyLinear, PitchMinusPlungeIsTheSteadyRotation) {
     const Eigen::Vector3d v = grad - pitch.h_hat[i];
     const Eigen::Vector3d& v0 = f.perturbation[i];
     const auto g = kernels::PressureCoefficientGradient(PressureRule::kIsentropic, v0.x(), v0.y(), v0.z(), M, 1.4);
-    const double dt = kernels::PressureTimeDerivative(PressureRule::kIsentropic, v0.x(), v0.y(), v0.z(), M, 1.4);
-    const double cpq = g.d_u * v.x() + g.d_v * v.y() + g.d_w * v.z() + dt * pitch.h_hat[i].x();
+    const double cpq = g.d_u * v.x() + g.d_v * v.y() + g.d_w * v.z() + g.d_t * pitch.h_hat[i].x();
     scale = std::max(scale, std::abs(cpq));
     err = std::max(err, std::abs(q[i] - cpq));
   }

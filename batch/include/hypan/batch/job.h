@@ -98,8 +98,10 @@ struct Job {
   MethodSpec method;
   MotionSpec motion;
   OutputSpec output;
-  // The harmonic problem is solved (panel models): some k > 0, or a [motion] table.
-  bool Unsteady() const;
+  // The harmonic problem is solved (panel models): some k > 0, or a [motion] table. Set when the
+  // job is parsed, so that the copies a sweep makes for one (mach, k) group keep it.
+  bool harmonic = false;
+  bool Unsteady() const { return harmonic; }
 };
 
 // kRun: everything `hypan run` needs ([flow], a model that fits the body). kGeometry: only

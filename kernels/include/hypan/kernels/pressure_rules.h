@@ -46,10 +46,13 @@ inline PressureValue PressureCoefficient(PressureRule rule, double u, double v, 
 }
 
 // Cp and its partial derivatives with respect to u, v, w (zero where the vacuum limit holds), for
-// derivatives by the chain rule: the velocity is linear in alpha, the rules are not.
+// derivatives by the chain rule: the velocity is linear in alpha, the rules are not. d_t is
+// ∂Cp/∂(φ_t/U), the time term of the unsteady Bernoulli equation, which enters the rules as
+// |V|² + 2φ_t: isentropic 2 dCp/d|V|²; second-order (Cp = -2(u + φ_t) - |v|² + M²(u + φ_t)²)
+// -2 + 2M²u; linear and slender-body -2.
 struct PressureGradient {
   PressureValue value;
-  double d_u = 0, d_v = 0, d_w = 0;
+  double d_u = 0, d_v = 0, d_w = 0, d_t = 0;
 };
 
 inline PressureGradient PressureCoefficientGradient(PressureRule rule, double u, double v, double w, double mach,
@@ -61,12 +64,13 @@ inline PressureGradient PressureCoefficientGradient(PressureRule rule, double u,
   switch (rule) {
     case PressureRule::kLinear:
       g.d_u = -2;
+      g.d_t = -2;
       break;
     case PressureRule::kSlenderBody:
-      g = {g.value, -2, -2 * v, -2 * w};
+      g = {g.value, -2, -2 * v, -2 * w, -2};
       break;
     case PressureRule::kSecondOrder:
-      g = {g.value, -2 - 2 * (1 - m2) * u, -2 * v, -2 * w};
+      g = {g.value, -2 - 2 * (1 - m2) * u, -2 * v, -2 * w, -2 + 2 * m2 * u};
       break;
     case PressureRule::kIsentropic: {
       // Cp = 2/(g M^2) (base^(g/(g-1)) - 1), base = 1 + (g-1)/2 M^2 (1 - |V|^2):
@@ -77,31 +81,11 @@ inline PressureGradient PressureCoefficientGradient(PressureRule rule, double u,
       g.d_u = 2 * (1 + u) * d_speed2;
       g.d_v = 2 * v * d_speed2;
       g.d_w = 2 * w * d_speed2;
+      g.d_t = 2 * d_speed2;
       break;
     }
   }
   return g;
-}
-
-// ∂Cp/∂(φ_t/U) (φ_t per unit length over U: the time term of the unsteady Bernoulli equation,
-// entering the rules as |V|² + 2φ_t), at the perturbation (u, v, w); 0 at the vacuum limit.
-// Isentropic: 2 dCp/d|V|²; second-order (the isentropic rule to second order,
-// Cp = -2(u + φ_t) - |v|² + M²(u + φ_t)²): -2 + 2M²u; linear and slender-body: -2.
-inline double PressureTimeDerivative(PressureRule rule, double u, double v, double w, double mach, double gamma) {
-  if (PressureCoefficient(rule, u, v, w, mach, gamma).vacuum_limited) return 0;
-  switch (rule) {
-    case PressureRule::kLinear:
-    case PressureRule::kSlenderBody:
-      return -2;
-    case PressureRule::kSecondOrder:
-      return -2 + 2 * mach * mach * u;
-    case PressureRule::kIsentropic: {
-      const double speed2 = (1 + u) * (1 + u) + v * v + w * w;
-      const double base = 1 + 0.5 * (gamma - 1) * mach * mach * (1 - speed2);
-      return -2 * std::pow(base, 1 / (gamma - 1));
-    }
-  }
-  return -2;
 }
 
 }  // namespace hypan::kernels
