@@ -23,6 +23,7 @@ add_library(hypan_engine STATIC
   src/unsteady_linear.cpp
   src/unsteady_loads.cpp
   src/equivalent_mach.cpp
+  src/unified_model.cpp
 )
 add_library(hypan::engine ALIAS hypan_engine)
 target_include_directories(hypan_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -47,7 +47,8 @@ hypan_add_gtest(cone_validation_tests validation
 hypan_add_gtest(panel_validation_tests validation
   validation/steady_linear_test.cpp
   validation/unsteady_linear_test.cpp
-  validation/equivalent_mach_test.cpp)
+  validation/equivalent_mach_test.cpp
+  validation/unified_model_test.cpp)
 
 # The command line, exercised as a user would (exit codes, stdout/stderr, JSON keys).
 add_test(NAME cli_contract
@@ -61,3 +62,11 @@ add_test(NAME python_cone_derivatives
                  --hypan $<TARGET_FILE:hypan> --out ${CMAKE_CURRENT_BINARY_DIR}/validation_smoke --points 6)
 set_tests_properties(python_cone_derivatives PROPERTIES LABELS unit
                      PASS_REGULAR_EXPRESSION "wrote .*cone_cn_alpha.png")
+
+# The unified model's validation report (docs/validation/unified.md), regenerated into a temp
+# dir: every job it reads runs (about 25 s; not under the sanitizers).
+add_test(NAME python_unified_validation
+         COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/python/unified_validation.py
+                 --hypan $<TARGET_FILE:hypan> --out ${CMAKE_CURRENT_BINARY_DIR}/unified_validation_smoke)
+set_tests_properties(python_unified_validation PROPERTIES LABELS slow
+                     PASS_REGULAR_EXPRESSION "wrote .*unified.md")

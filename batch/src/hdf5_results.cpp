@@ -61,6 +61,7 @@ struct DerivativeRowH5 {
   double CN_alpha, Cm_alpha, xcp;
   double body[kBodyKeys];
   double k_eval, CNq_plus_CNalphadot, Cmq_plus_Cmalphadot, CN_alphadot, Cm_alphadot, CN_q, Cm_q;
+  double mach_equivalent, superinclination_margin, corrected_panels, clamped_panels;
 };
 // /motions: one row per (case, motion), `case` indexing /cases; /gaf: one row per (case, i, j).
 constexpr std::size_t kNameChars = 64;
@@ -134,7 +135,7 @@ hid_t CaseType(bool with_hinge, const std::vector<std::string>& body_keys) {
   return t;
 }
 
-hid_t DerivativeType(const std::vector<std::string>& body_keys, bool with_dynamic) {
+hid_t DerivativeType(const std::vector<std::string>& body_keys, bool with_dynamic, bool with_unified) {
   const hid_t t = H5Tcreate(H5T_COMPOUND, sizeof(DerivativeRowH5));
   const Id s8(FixedString(8), H5Tclose, "string type"), sm(FixedString(kMessageChars), H5Tclose, "string type");
 #define HYPAN_F(name) H5Tinsert(t, #name, HOFFSET(DerivativeRowH5, name), H5T_NATIVE_DOUBLE)
@@ -146,6 +147,10 @@ hid_t DerivativeType(const std::vector<std::string>& body_keys, bool with_dynami
   if (with_dynamic) {
     HYPAN_F(k_eval), HYPAN_F(CNq_plus_CNalphadot), HYPAN_F(Cmq_plus_Cmalphadot), HYPAN_F(CN_alphadot);
     HYPAN_F(Cm_alphadot), HYPAN_F(CN_q), HYPAN_F(Cm_q);
+  }
+  if (with_unified) {
+    HYPAN_F(mach_equivalent), HYPAN_F(superinclination_margin), HYPAN_F(corrected_panels);
+    HYPAN_F(clamped_panels);
   }
 #undef HYPAN_F
   return t;
@@ -210,9 +215,15 @@ DerivativeRowH5 ToRow(const DerivativeRow& d) {
     r.k_eval = y.k_eval, r.CNq_plus_CNalphadot = y.CNq_plus_CNalphadot, r.Cmq_plus_Cmalphadot = y.Cmq_plus_Cmalphadot;
     r.CN_alphadot = y.CN_alphadot, r.Cm_alphadot = y.Cm_alphadot, r.CN_q = y.CN_q, r.Cm_q = y.Cm_q;
   }
+  if (d.unified) {
+    const auto& u = *d.unified;
+    r.mach_equivalent = u.mach_equivalent, r.superinclination_margin = u.superinclination_margin;
+    r.corrected_panels = u.corrected_panels, r.clamped_panels = u.clamped_panels;
+  }
   return r;
 }
-DerivativeRow FromRow(const DerivativeRowH5& r, const std::vector<std::string>& body_keys, bool dynamic) {
+DerivativeRow FromRow(const DerivativeRowH5& r, const std::vector<std::string>& body_keys, bool dynamic,
+                      bool unified) {
   DerivativeRow d;
   d.mach = r.mach, d.k = r.k;
   d.status = Get(r.status);
@@ -222,6 +233,9 @@ DerivativeRow FromRow(const DerivativeRowH5& r, const std::vector<std::string>& 
   if (dynamic)
     d.dynamic = DerivativeRow::Dynamic{r.k_eval,      r.CNq_plus_CNalphadot, r.Cmq_plus_Cmalphadot, r.CN_alphadot,
                                        r.Cm_alphadot, r.CN_q,                r.Cm_q};
+  if (unified)
+    d.unified = DerivativeRow::Unified{r.mach_equivalent, r.superinclination_margin, r.corrected_panels,
+                                       r.clamped_panels};
   return d;
 }
 
@@ -334,14 +348,15 @@ void WriteGroupTables(hid_t where, const GroupResult& g, bool has_hinge) {
       }
   }
   std::vector<DerivativeRowH5> derivs;
-  bool dynamic = false;
+  bool dynamic = false, unified = false;
   for (const auto& d : g.derivatives) {
     derivs.push_back(ToRow(d));
     dynamic = dynamic || d.dynamic.has_value();
+    unified = unified || d.unified.has_value();
   }
   const std::vector<std::string> keys = BodyKeysOf(g);
   const Id ct(CaseType(has_hinge, keys), H5Tclose, "case type"),
-      dt(DerivativeType(keys, dynamic), H5Tclose, "derivative type");
+      dt(DerivativeType(keys, dynamic, unified), H5Tclose, "derivative type");
   WriteTable(where, "cases", ct, cases.data(), cases.size());
   WriteTable(where, "derivatives", dt, derivs.data(), derivs.size());
   if (!motions.empty()) {
@@ -392,16 +407,17 @@ void ReadResultTables(hid_t file, const std::string& what, std::vector<CaseResul
     hinge = HasMember(set, "Ch");
     keys = PresentBodyKeys(set);
   }
-  bool dynamic = false;
+  bool dynamic = false, unified = false;
   {
     const Id set(H5Dopen2(file, "derivatives", H5P_DEFAULT), H5Dclose, what + ": no /derivatives table");
     dynamic = HasMember(set, "CN_q");
+    unified = HasMember(set, "mach_equivalent");
   }
   const Id ct(CaseType(true, SweepableBodyKeys()), H5Tclose, "case type"),
-      dt(DerivativeType(SweepableBodyKeys(), true), H5Tclose, "derivative type");
+      dt(DerivativeType(SweepableBodyKeys(), true, true), H5Tclose, "derivative type");
   for (const auto& r : ReadTable<CaseRow>(file, "cases", ct)) cases.push_back(FromRow(r, hinge, keys));
   for (const auto& r : ReadTable<DerivativeRowH5>(file, "derivatives", dt))
-    derivatives.push_back(FromRow(r, keys, dynamic));
+    derivatives.push_back(FromRow(r, keys, dynamic, unified));
   ReadMotions(file, cases);
 }
 

@@ -26,7 +26,9 @@ const std::map<std::string, std::vector<std::string>>& ValidKeys() {
                 "rotate_deg"}},
       {"flow", {"mach", "alpha_deg", "beta_deg", "k", "gamma"}},
       {"reference", {"area", "length", "moment_center"}},
-      {"method", {"model", "pressure", "base_pressure", "harmonic_tolerance", "harmonic_max_level"}},
+      {"method",
+       {"model", "pressure", "base_pressure", "harmonic_tolerance", "harmonic_max_level", "equivalent_mach",
+        "k_mapping", "rotationality", "min_cone_angle_deg"}},
       {"motion", {"pivot", "rigid", "modes", "rate_normalization"}},
       {"output", {"cp", "store_cp"}},
   };
@@ -327,7 +329,7 @@ std::vector<BodyVariant> BodyVariants(const Job& job) {
 }
 
 const std::vector<std::string>& KnownModels() {
-  static const std::vector<std::string> models{"linear", "cone-exact", "cone-linear"};
+  static const std::vector<std::string> models{"linear", "unified", "cone-exact", "cone-linear"};
   return models;
 }
 
@@ -489,6 +491,32 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
       if (!v || *v < 0 || *v > 8) r.Fail(n->source(), "'harmonic_max_level' must be an integer in [0, 8]");
       job.method.harmonic_max_level = static_cast<int>(*v);
     }
+    if (const auto* n = method->get("equivalent_mach")) {
+      if (const auto v = n->value<std::string>()) {
+        if (*v != "shock" && *v != "surface")
+          r.Fail(n->source(), "'equivalent_mach' must be \"shock\", \"surface\" or a Mach number > 1");
+        job.method.equivalent_mach = *v;
+      } else {
+        job.method.equivalent_mach_value = r.Number(*n, "equivalent_mach");
+        if (!(job.method.equivalent_mach_value > 1))
+          r.Fail(n->source(), "'equivalent_mach' must be \"shock\", \"surface\" or a Mach number > 1");
+        job.method.equivalent_mach = "value";
+      }
+    }
+    choice("k_mapping", {"equivalent", "physical"}, job.method.k_mapping);
+    if (const auto* n = method->get("rotationality")) {
+      if (!n->is_boolean()) r.Fail(n->source(), "'rotationality' must be true or false");
+      job.method.rotationality = *n->value<bool>();
+    }
+    if (const auto* n = method->get("min_cone_angle_deg")) {
+      job.method.min_cone_angle_deg = r.Number(*n, "min_cone_angle_deg");
+      if (!(job.method.min_cone_angle_deg >= 0 && job.method.min_cone_angle_deg < 45))
+        r.Fail(n->source(), "'min_cone_angle_deg' must be in [0, 45)");
+    }
+    if (job.method.model != "unified")
+      for (const char* key : {"equivalent_mach", "k_mapping", "rotationality", "min_cone_angle_deg"})
+        if (const auto* n = method->get(key))
+          r.Fail(n->source(), fmt::format("'{}' applies to model = \"unified\" only", key));
   }
   if (const toml::table* motion = root["motion"].as_table()) {
     job.motion.present = true;

@@ -16,6 +16,7 @@
 #include "hypan/engine/loads.h"
 #include "hypan/engine/panels.h"
 #include "hypan/engine/steady_linear.h"
+#include "hypan/engine/unified_model.h"
 #include "hypan/engine/unsteady_linear.h"
 #include "hypan/engine/unsteady_loads.h"
 #include "hypan/kernels/pressure_rules.h"
@@ -68,6 +69,16 @@ int MotionIndex(const std::vector<engine::MotionField>& motions, const std::stri
   return -1;
 }
 
+engine::UnifiedOptions UnifiedOptionsOf(const MethodSpec& m) {
+  engine::UnifiedOptions o;
+  o.rule = m.equivalent_mach == "surface" ? engine::EquivalentMachRule::kSurfaceMach : engine::EquivalentMachRule::kShockAngle;
+  o.equivalent_mach = m.equivalent_mach == "value" ? m.equivalent_mach_value : 0;
+  o.physical_time_terms = m.k_mapping == "physical";
+  o.correction = m.rotationality;
+  o.min_half_angle = m.min_cone_angle_deg * kDeg;
+  return o;
+}
+
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
@@ -117,9 +128,12 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
   engine::UnsteadyLinearOptions uopt;
   uopt.kernel.tolerance = job.method.harmonic_tolerance;
   uopt.kernel.max_level = job.method.harmonic_max_level;
+  const bool unified = job.method.model == "unified";
+  const engine::UnifiedOptions unified_options = UnifiedOptionsOf(job.method);
+  engine::UnsteadyLinearOptions mach_uopt = uopt;  // per Mach number (the unified model's time terms)
   // Assembles the harmonic model at k with every motion.
   auto harmonic = [&](const engine::SteadyLinearModel& m, double k) {
-    auto u = std::make_unique<engine::UnsteadyLinearModel>(m, k, ref.length, uopt);
+    auto u = std::make_unique<engine::UnsteadyLinearModel>(m, k, ref.length, mach_uopt);
     for (const auto& motion : motions) u->AddMotion(motion);
     return u;
   };
@@ -137,7 +151,21 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
     engine::SteadySurfaceFlow f0;
     const auto start = std::chrono::steady_clock::now();
     try {
-      model.emplace(panels, mach, opt);
+      double solve_mach = mach;
+      engine::SteadyLinearOptions mach_opt = opt;
+      mach_uopt = uopt;
+      if (unified) {
+        const engine::UnifiedSetup u =
+            engine::PrepareUnified(panels, mach, ref.length, opt, uopt, unified_options, unsteady);
+        solve_mach = u.equivalent.mach;
+        mach_opt = u.steady;
+        mach_uopt = u.unsteady;
+        steady_row.unified = DerivativeRow::Unified{u.equivalent.mach, u.margin,
+                                                    static_cast<double>(u.corrected_panels),
+                                                    static_cast<double>(u.clamped_panels)};
+        steady_row.message = u.warning;
+      }
+      model.emplace(panels, solve_mach, mach_opt);
       f0 = model->Solve(0.0, 0.0);
       const engine::BodyLoads la = engine::IntegrateLoads(panels, f0.cp_alpha, ref, include);
       steady_row.CN_alpha = la.CN;
@@ -149,14 +177,23 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
     } catch (const engine::NumericalError& e) {
       steady_row.status = "failed";
       steady_row.message = fmt::format("{}: mach = {}: {}", job.flow.mach_location, mach, e.what());
+    } catch (const engine::DetachedShockError& e) {
+      steady_row.status = "failed";
+      steady_row.message = fmt::format("{}: mach = {}: {}", job.flow.mach_location, mach, e.what());
     }
     if (steady_row.status != "ok") model.reset();
     if (model && options.log) {
       const auto& st = model->statistics();
-      options.log(fmt::format("M = {}: {} panels ({} active), {} influence pairs, {} blocks (largest {}), "
+      options.log(fmt::format("M = {}{}: {} panels ({} active), {} influence pairs, {} blocks (largest {}), "
                               "assembled and factored in {:.3f} s",
-                              mach, st.panels, st.active_panels, st.nonzeros, st.blocks.blocks,
-                              st.blocks.largest_block, Seconds(start)));
+                              mach,
+                              steady_row.unified ? fmt::format(" (unified: M_e = {:.4f}, margin {:.3f}, {} corrected panels)",
+                                                               steady_row.unified->mach_equivalent,
+                                                               steady_row.unified->superinclination_margin,
+                                                               steady_row.unified->corrected_panels)
+                                                 : "",
+                              st.panels, st.active_panels, st.nonzeros, st.blocks.blocks, st.blocks.largest_block,
+                              Seconds(start)));
     }
     for (double k : job.flow.k) {
       if (job.flow.AnglesOf(mach, k).empty()) continue;
@@ -189,9 +226,9 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
           if (shown) {
             const auto& us = shown->statistics();
             if (us.max_phase_per_panel > kMaxPhasePerPanel)
-              d.message = fmt::format("k = {}: the phase changes by up to {:.2f} rad across a panel (λ Δx); "
+              d.message += fmt::format("{}k = {}: the phase changes by up to {:.2f} rad across a panel (λ Δx); "
                                       "below {} the mesh resolves the pressure wave (refine axially)",
-                                      k, us.max_phase_per_panel, kMaxPhasePerPanel);
+                                      d.message.empty() ? "" : "; ", k, us.max_phase_per_panel, kMaxPhasePerPanel);
             if (options.log)
               options.log(fmt::format("M = {}, k = {}: harmonic system of {} pairs ({} sub-triangles), {} motions, "
                                       "assembled, factored and solved in {:.3f} s; max phase per panel {:.3f}",

@@ -161,6 +161,13 @@ nlohmann::json RunResultJson(const RunResult& r) {
       row["CN_q"] = y.CN_q;
       row["Cm_q"] = y.Cm_q;
     }
+    if (d.unified) {
+      const auto& u = *d.unified;
+      row["mach_equivalent"] = u.mach_equivalent;
+      row["superinclination_margin"] = u.superinclination_margin;
+      row["corrected_panels"] = u.corrected_panels;
+      row["clamped_panels"] = u.clamped_panels;
+    }
     derivs.push_back(row);
   }
   return {{"cases", cases},
@@ -210,10 +217,13 @@ std::string RunResultTable(const Job& job, const RunResult& r) {
   out += "\nderivatives (per radian, about the moment centre)\n";
   const bool dynamic = std::any_of(r.derivatives.begin(), r.derivatives.end(),
                                    [](const DerivativeRow& d) { return d.dynamic.has_value(); });
-  out += fmt::format("{:>7} {:>6} {:>10} {:>10} {:>8}{}\n", "mach", "k", "CN_alpha", "Cm_alpha", "xcp",
+  const bool unified = std::any_of(r.derivatives.begin(), r.derivatives.end(),
+                                   [](const DerivativeRow& d) { return d.unified.has_value(); });
+  out += fmt::format("{:>7} {:>6} {:>10} {:>10} {:>8}{}{}\n", "mach", "k", "CN_alpha", "Cm_alpha", "xcp",
                      dynamic ? fmt::format(" {:>10} {:>10} {:>10} {:>10} {:>10} {:>10}", "CNq+CNad", "Cmq+Cmad",
                                            "CN_ad", "Cm_ad", "CN_q", "Cm_q")
-                             : "");
+                             : "",
+                     unified ? fmt::format(" {:>7} {:>7}", "M_e", "margin") : "");
   for (const auto& d : r.derivatives) {
     if (!d.body.empty()) out += fmt::format("  [{}]", BodyLine(d.body));
     if (d.status != "ok") {
@@ -226,8 +236,11 @@ std::string RunResultTable(const Job& job, const RunResult& r) {
       dyn = fmt::format(" {:>10.5f} {:>10.5f} {:>10.5f} {:>10.5f} {:>10.5f} {:>10.5f}", y.CNq_plus_CNalphadot,
                         y.Cmq_plus_Cmalphadot, y.CN_alphadot, y.Cm_alphadot, y.CN_q, y.Cm_q);
     }
-    out += fmt::format("{:>7.3f} {:>6.3f} {:>10.5f} {:>10.5f} {:>8.4f}{}{}\n", d.mach, d.k, d.CN_alpha, d.Cm_alpha,
-                       d.xcp, dyn, d.message.empty() ? "" : "  (" + d.message + ")");
+    const std::string uni =
+        d.unified ? fmt::format(" {:>7.3f} {:>7.3f}", d.unified->mach_equivalent, d.unified->superinclination_margin)
+                  : "";
+    out += fmt::format("{:>7.3f} {:>6.3f} {:>10.5f} {:>10.5f} {:>8.4f}{}{}{}\n", d.mach, d.k, d.CN_alpha, d.Cm_alpha,
+                       d.xcp, dyn, uni, d.message.empty() ? "" : "  (" + d.message + ")");
   }
   if (dynamic)
     out += "  rates per q L_ref/V unless the job sets rate_normalization = \"qL/2V\"; k = 0 rows: the k -> 0 limit\n";

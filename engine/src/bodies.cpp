@@ -212,14 +212,28 @@ SurfaceMesh MakeBody(const BodySpec& s) {
   SurfaceMesh mesh = RevolveProfile(profile, s.axial_panels, s.circumferential_panels, s.closed_base,
                                     &first_vertex, s.half_body);
   const double d = s.nose_deflection_deg * kDeg, c = std::cos(d), sn = std::sin(d);
-  for (std::size_t i = 0; i < first_vertex[hinge_segment]; ++i) {
+  const std::size_t turned_end = first_vertex[hinge_segment];
+  const double tol = 1e-12 * BodyLength(s);
+  // The nose's last ring and the afterbody's first, paired by position before the turn.
+  std::vector<std::pair<std::size_t, std::size_t>> hinge_pairs;
+  for (std::size_t j = turned_end; j < mesh.vertices.size(); ++j) {
+    if (std::abs(mesh.vertices[j].x() - xh) > tol) continue;
+    for (std::size_t i = 0; i < turned_end; ++i)
+      if ((mesh.vertices[i] - mesh.vertices[j]).norm() <= tol) hinge_pairs.emplace_back(i, j);
+  }
+  for (std::size_t i = 0; i < turned_end; ++i) {
     Eigen::Vector3d& v = mesh.vertices[i];
     const double dx = v.x() - xh, z = v.z();
     v.x() = xh + dx * c + z * sn;
     v.z() = z * c - dx * sn;
   }
-  // On the hinge line (z = 0) the turned and fixed rings coincide: weld them there.
-  WeldVertices(mesh, 1e-12 * BodyLength(s));
+  // Where the turned ring moved aft of the hinge station (the side the nose turns away from), the
+  // strip between the rings would fold back under the nose and the afterbody's first panels would
+  // overlap it: the afterbody starts at the turned ring there instead (its strip triangles
+  // degenerate and are dropped by the weld). On the hinge line (z = 0) the rings coincide anyway.
+  for (const auto& [i, j] : hinge_pairs)
+    if (mesh.vertices[i].x() > xh) mesh.vertices[j] = mesh.vertices[i];
+  WeldVertices(mesh, tol);
   mesh.mirror_y = s.half_body;
   return mesh;
 }

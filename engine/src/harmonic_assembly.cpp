@@ -13,16 +13,25 @@ using influence::kInv2Pi;
 using influence::Mirror;
 using kernels::Point3;
 
+HarmonicRates HarmonicRatesOf(double mach, double k_per_length, double time_mach) {
+  const double b2 = mach * mach - 1;
+  const double m = time_mach > 0 ? time_mach : mach;
+  if (!(m * m >= b2))
+    throw InputError("time_mach", fmt::format("the time terms' Mach number {} is below the wave operator's {}", m, mach));
+  return {k_per_length * m * m / b2, k_per_length * m * std::sqrt(m * m - b2) / b2};
+}
+
 HarmonicInfluence AssembleHarmonicInfluence(const Panels& p, std::span<const char> active, double mach,
                                             LinearBoundaryCondition bc, double k_per_length,
-                                            const kernels::HarmonicKernelOptions& kernel, DodMethod method) {
+                                            const kernels::HarmonicKernelOptions& kernel, DodMethod method,
+                                            double time_mach) {
   if (!(k_per_length >= 0) || !std::isfinite(k_per_length))
     throw InputError("k", fmt::format("the reduced frequency must be finite and >= 0 (got {})", k_per_length));
   const influence::PanelGeometry g = influence::Prepare(p, active, mach, bc);
   InfluencePattern pat = BuildInfluencePattern(p, active, mach, method);
   const std::size_t n = p.count;
-  const double b2 = mach * mach - 1;
-  const double lambda = k_per_length * mach * mach / b2, mu = k_per_length * mach / b2;
+  const HarmonicRates rates = HarmonicRatesOf(mach, k_per_length, time_mach);
+  const double lambda = rates.lambda, mu = rates.mu;
 
   HarmonicInfluence out;
   SparseRowsT<Complex>& A = out.normalwash;

@@ -17,6 +17,8 @@ namespace {
 // Below this 1 - M^2 n_x^2 a panel counts as Mach-inclined: its local map is singular.
 constexpr double kMinInclinationMargin = 1e-8;
 
+}  // namespace
+
 std::vector<char> ActiveFlags(const Panels& p, const std::vector<std::string>& passive) {
   std::vector<char> active(p.count, 1);
   for (std::size_t i = 0; i < p.count; ++i) {
@@ -25,8 +27,6 @@ std::vector<char> ActiveFlags(const Panels& p, const std::vector<std::string>& p
   }
   return active;
 }
-
-}  // namespace
 
 double AdmissibleMach(const Panels& p, std::span<const char> active) {
   double m = std::numeric_limits<double>::infinity();
@@ -41,6 +41,13 @@ SteadyLinearModel::SteadyLinearModel(const Panels& panels, double mach, const St
   if (!std::isfinite(mach) || mach <= 1)
     throw InputError("mach", fmt::format("the linear supersonic method needs M > 1 (got {})", mach));
   if (!(options.gamma > 1)) throw InputError("gamma", "gamma must be > 1");
+  {
+    const DiagonalCorrection& c = options.correction;
+    const std::size_t n = panels.count;
+    if (!c.empty() && (c.cp0.size() != n || c.incidence.size() != n || (!c.rate.empty() && c.rate.size() != n)))
+      throw InputError("correction", fmt::format("a diagonal correction for {} panels on {} panels",
+                                                 c.incidence.size(), n));
+  }
   active_ = ActiveFlags(p, options.passive_components);
   const std::size_t n = p.count;
   stats_.panels = n;
@@ -161,7 +168,20 @@ SteadySurfaceFlow SteadyLinearModel::Solve(double alpha, double beta) const {
     f.cp_alpha[i] = dcp.dot(rate(a_alpha));
     f.cp_beta[i] = dcp.dot(rate(a_beta));
     f.perturbation[i] = v;
-    f.vacuum_panels += g.value.vacuum_limited;
+    bool vacuum = g.value.vacuum_limited;
+    const DiagonalCorrection& c = options_.correction;
+    if (!c.empty()) {
+      const Eigen::Vector3d nrm = p.Normal(i);
+      f.cp[i] += c.cp0[i] - c.incidence[i] * nrm.dot(a);
+      f.cp_alpha[i] -= c.incidence[i] * nrm.dot(a_alpha);
+      f.cp_beta[i] -= c.incidence[i] * nrm.dot(a_beta);
+    }
+    if (c.vacuum_mach > 0 && !(f.cp[i] > kernels::VacuumCp(c.vacuum_mach, options_.gamma))) {
+      f.cp[i] = kernels::VacuumCp(c.vacuum_mach, options_.gamma);
+      f.cp_alpha[i] = f.cp_beta[i] = 0;
+      vacuum = true;
+    }
+    f.vacuum_panels += vacuum;
   }
   return f;
 }

@@ -16,6 +16,13 @@ Eigen::Vector3d FreeStreamDirection(double alpha, double beta) {
   return {std::cos(alpha) * std::cos(beta), -std::sin(beta), std::sin(alpha) * std::cos(beta)};
 }
 
+// With the unified model's vacuum limit at M∞ a mean panel at vacuum has no first-order pressure
+// (its steady derivatives are zero too).
+bool UnsteadyLinearModel::MeanAtVacuum(const SteadySurfaceFlow& mean, std::size_t i) const {
+  const DiagonalCorrection& c = steady_options_.correction;
+  return c.vacuum_mach > 0 && !(mean.cp[i] > kernels::VacuumCp(c.vacuum_mach, steady_options_.gamma));
+}
+
 UnsteadyLinearModel::UnsteadyLinearModel(const SteadyLinearModel& steady, double k, double ref_length,
                                          const UnsteadyLinearOptions& options)
     : steady_(&steady), k_(k), ref_length_(ref_length), active_(steady.active()) {
@@ -30,7 +37,7 @@ UnsteadyLinearModel::UnsteadyLinearModel(const SteadyLinearModel& steady, double
   const Panels& p = steady.panels();
   const double mach = steady.mach();
   influence_ = AssembleHarmonicInfluence(p, active_, mach, steady_options_.boundary_condition, k / ref_length,
-                                         options.kernel, steady_options_.dod);
+                                         options.kernel, steady_options_.dod, options.time_mach);
   solver_.Factor(influence_.normalwash);
   influence_.normalwash.values = {};  // factored: only the pattern is needed from here on
   influence_.normalwash.values.shrink_to_fit();
@@ -38,7 +45,7 @@ UnsteadyLinearModel::UnsteadyLinearModel(const SteadyLinearModel& steady, double
   stats_.triangles = influence_.triangles;
   stats_.blocks = solver_.statistics();
 
-  const double lambda = k / ref_length * mach * mach / (mach * mach - 1);
+  const double lambda = HarmonicRatesOf(mach, k / ref_length, options.time_mach).lambda;
   w_.assign(p.count, Eigen::Vector3d::Zero());
   inverse_frames_.assign(p.count, Eigen::Matrix3d::Zero());
   for (std::size_t i = 0; i < p.count; ++i) {
@@ -129,6 +136,7 @@ UnsteadySurfaceFlow UnsteadyLinearModel::Pressure(const SteadySurfaceFlow& mean,
   const double mach = steady_->mach(), gamma = steady_options_.gamma;
   const auto rule = steady_options_.pressure;
   const Complex time_factor(0, k_ / ref_length_);
+  const DiagonalCorrection& corr = steady_options_.correction;
   UnsteadySurfaceFlow out;
   const std::size_t n = steady_->panels().count;
   out.cp.assign(n, Complex{});
@@ -144,6 +152,16 @@ UnsteadySurfaceFlow UnsteadyLinearModel::Pressure(const SteadySurfaceFlow& mean,
     const double dt = g.d_t;
     out.cp[i] = g.d_u * v1.x() + g.d_v * v1.y() + g.d_w * v1.z() +
                 dt * (time_factor * phi[i] + Complex(0, k_) * m.h_hat[i].dot(V));
+    if (!corr.empty()) {
+      if (MeanAtVacuum(mean, i)) {
+        out.cp[i] = 0;
+        continue;
+      }
+      const Eigen::Vector3d nrm = steady_->panels().Normal(i);
+      const double nd = nrm.dot(dh);
+      out.cp[i] += corr.incidence[i] * (Complex(0, k_ * nrm.dot(m.h_hat[i])) + nd);
+      if (!corr.rate.empty()) out.cp[i] += Complex(0, k_ * corr.rate[i] * nd);
+    }
   }
   return out;
 }
@@ -167,8 +185,22 @@ PressureFunctionals UnsteadyLinearModel::Functionals(const SteadySurfaceFlow& me
   // frame), s1, s2, φ the influence sums of σ; the sums' coefficients c go into y = Σ cᵀ T.
   const Complex ikappa(0, k_ / ref_length_);
   std::vector<Complex> c1(n * m), c2(n * m), c3(n * m);
+  const DiagonalCorrection& corr = steady_options_.correction;
+  if (!corr.empty()) {
+    out.n_.assign(n, Eigen::Vector3d::Zero());
+    out.ci_.assign(m, std::vector<double>(n));
+    out.cr_.assign(m, std::vector<Complex>(n));
+  }
   for (std::size_t i = 0; i < n; ++i) {
     if (!active_[i]) continue;
+    if (!corr.empty()) {
+      if (MeanAtVacuum(mean, i)) continue;  // no first-order pressure there (Pressure)
+      out.n_[i] = p.Normal(i);
+      for (std::size_t f = 0; f < m; ++f) {
+        out.ci_[f][i] = weights[f][i] * corr.incidence[i];
+        if (!corr.rate.empty()) out.cr_[f][i] = Complex(0, k_ * weights[f][i] * corr.rate[i]);
+      }
+    }
     const Eigen::Vector3d& v0 = mean.perturbation[i];
     const kernels::PressureGradient g = kernels::PressureCoefficientGradient(rule, v0.x(), v0.y(), v0.z(), mach, gamma);
     const double dt = g.d_t;
@@ -227,6 +259,11 @@ std::vector<Complex> PressureFunctionals::Evaluate(const MotionField& m) const {
     const double hv = m.h_hat[i].dot(V_);
     for (std::size_t f = 0; f < u_.size(); ++f)
       out[f] += u_[f][i] * r + q_[f][i].cast<Complex>().dot(a1) + f_[f][i] * hv;
+    if (!n_.empty()) {
+      const double nd = n_[i].dot(dh);
+      const Complex eps = ik * n_[i].dot(m.h_hat[i]) + nd;
+      for (std::size_t f = 0; f < u_.size(); ++f) out[f] += ci_[f][i] * eps + cr_[f][i] * nd;
+    }
   }
   return out;
 }

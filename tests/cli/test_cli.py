@@ -94,7 +94,8 @@ class Cli(unittest.TestCase):
                     self.assertIn("cases failed", p.stderr)
 
     def test_mesh_summary_and_vtp(self):
-        job = SOURCE / "jobs" / "ckem-bent-nose.toml"
+        # the full CKEM body (the job itself panels the half, y >= 0, mirrored)
+        job = self.write_job((SOURCE / "jobs" / "ckem-bent-nose.toml").read_text().replace('symmetry = "half"\n', ""))
         j = json.loads(run("mesh", str(job), "--json").stdout)
         for k in ["panels", "wetted_area", "volume", "base_area", "max_inclination_deg"]:
             self.assertIn(k, j)
@@ -158,6 +159,39 @@ class Cli(unittest.TestCase):
             piece = ET.parse(out).getroot().find("PolyData/Piece")
             names = [a.get("Name") for a in piece.find("CellData")]
             self.assertEqual(sum(n.startswith("Cp ") for n in names), 4)
+
+    def test_unified_job_reports_the_equivalent_mach_in_json_and_hdf5(self):
+        import h5py
+        name = self.write_job('[body]\nkind = "cone"\nhalf_angle_deg = 10\naxial_panels = 12\n'
+                              'circumferential_panels = 16\nsymmetry = "half"\n'
+                              '[flow]\nmach = [2, 10]\nalpha_deg = [0, 2]\n[method]\nmodel = "unified"\n'
+                              '[motion]\nrigid = ["pitch", "plunge"]\n')
+        p = run("run", name, "--json")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        j = json.loads(p.stdout)
+        rows = {d["mach"]: d for d in j["derivatives"]}
+        self.assertLess(rows[2.0]["mach_equivalent"], 2.0)
+        self.assertGreater(rows[10.0]["superinclination_margin"], 0.1)  # the linear model fails at M 10
+        self.assertGreater(rows[10.0]["corrected_panels"], 0)
+        self.assertEqual(rows[10.0]["clamped_panels"], 0)
+        for d in rows.values():  # exact cone theory: CN_alpha 1.82 (M 2), 1.92 (M 10), within the mesh's error
+            self.assertAlmostEqual(d["CN_alpha"] / (1.818 if d["mach"] == 2 else 1.922), 1, delta=0.03)
+            self.assertGreater(d["CNq_plus_CNalphadot"], 1.4)
+        with tempfile.TemporaryDirectory() as d:
+            out = Path(d) / "u.h5"
+            p = run("run", name, "--out", str(out))
+            self.assertEqual(p.returncode, 0, p.stderr)
+            with h5py.File(out, "r") as f:
+                t = f["derivatives"][:]
+                self.assertIn("mach_equivalent", t.dtype.names)
+                self.assertAlmostEqual(float(t["mach_equivalent"][1]), rows[10.0]["mach_equivalent"], places=12)
+                self.assertEqual(json.loads(f.attrs["job"])["method"]["model"] if "job" in f.attrs else "unified",
+                                 "unified")
+        p = run("run", self.write_job('[body]\nkind = "frustum"\nhalf_angle_deg = 10\nnose_radius_ratio = 0.5\n'
+                                      'axial_panels = 6\ncircumferential_panels = 12\n'
+                                      '[flow]\nmach = 4\n[method]\nmodel = "unified"\n'), "--json")
+        self.assertEqual(p.returncode, 4, p.stderr)  # the flat face: the case fails with its reason
+        self.assertIn("superinclined", json.loads(p.stdout)["cases"][0]["message"])
 
     def test_bent_nose_reports_the_hinge_moment(self):
         name = self.write_job('[body]\nkind = "bent-nose"\nnose_length = 3\ndiameter = 1\ncylinder_length = 3\n'

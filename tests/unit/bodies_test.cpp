@@ -95,7 +95,7 @@ TEST(Bodies, OgiveCylinderConvergesAtSecondOrder) {
 TEST(Bodies, BentNoseConvergesAtSecondOrder) {
   // CKEM: nose 7 in, diameter 1.75 in, total 40.25 in, nose bent 2 deg at the junction. The exact
   // surface: the rigidly rotated ogive, the cylinder, and the ruled strip joining the rotated and
-  // the fixed junction circles. Volume: the strip's upper and lower wedges cancel exactly (the
+  // the fixed junction circles where the turned one lies ahead. Volume: the strip's upper and lower wedges cancel exactly (the
   // gap is antisymmetric in z), so it equals the straight body's.
   BodySpec s;
   s.kind = "bent-nose";
@@ -114,10 +114,14 @@ TEST(Bodies, BentNoseConvergesAtSecondOrder) {
     const Eigen::Vector3d dg(R * std::cos(phi) * std::sin(d), 0, R * std::cos(phi) * (std::cos(d) - 1));
     return (dphi0 + u * dg).cross(g).norm();
   };
+  // The strip exists only on the lower side, where the turned circle lies ahead of the hinge; on
+  // the upper side the afterbody starts at the turned circle (x - x_h = R sin(phi) sin d), so the
+  // cylinder loses 2 R^2 sin d there (the turned circle lies R(1 - cos d) sin^2(phi) inside the
+  // cylinder: a step of at most 5e-4 in that the first afterbody panels bridge).
   const double strip = Integrate([&](double phi) { return Integrate([&](double u) { return strip_density(phi, u); }, 0, 1, 4); },
-                                 0, 2 * M_PI, 64);
+                                 M_PI, 2 * M_PI, 64);
   const Exact straight = OgiveCylinder(7, 1.75, 33.25);
-  ExpectSecondOrder(s, {straight.area + strip, straight.volume}, "bent-nose");
+  ExpectSecondOrder(s, {straight.area + strip - 2 * R * R * std::sin(d), straight.volume}, "bent-nose");
   // The nose tip moves up: nose-up positive deflection.
   const SurfaceMesh m = MakeBody(s);
   EXPECT_NEAR(m.vertices[0].z(), 7 * std::sin(d), 1e-12);

@@ -176,6 +176,32 @@ TEST(Job, BodySweepGivesEveryCombination) {
   EXPECT_NE(e.find("cylinder_length = -4"), std::string::npos) << e;
 }
 
+TEST(Job, UnifiedModelKeys) {
+  const std::string head = "[body]\nhalf_angle_deg = 5\n[flow]\nmach = 8\n[method]\nmodel = \"unified\"\n";
+  const Job j = ParseJobText(head + "equivalent_mach = 3.5\nk_mapping = \"physical\"\nrotationality = false\n"
+                                    "min_cone_angle_deg = 1\n",
+                             "job.toml");
+  EXPECT_EQ(j.method.model, "unified");
+  EXPECT_EQ(j.method.equivalent_mach, "value");
+  EXPECT_EQ(j.method.equivalent_mach_value, 3.5);
+  EXPECT_EQ(j.method.k_mapping, "physical");
+  EXPECT_FALSE(j.method.rotationality);
+  EXPECT_EQ(j.method.min_cone_angle_deg, 1.0);
+  EXPECT_EQ(ParseJobText(head + "equivalent_mach = \"surface\"\n", "job.toml").method.equivalent_mach, "surface");
+  const Job d = ParseJobText(head, "job.toml");
+  EXPECT_EQ(d.method.equivalent_mach, "shock");
+  EXPECT_EQ(d.method.k_mapping, "equivalent");
+  EXPECT_TRUE(d.method.rotationality);
+  EXPECT_NE(ErrorOf(head + "equivalent_mach = 0.9\n").find("job.toml:7"), std::string::npos);
+  EXPECT_NE(ErrorOf(head + "equivalent_mach = \"aft\"\n").find("\"shock\", \"surface\""), std::string::npos);
+  EXPECT_NE(ErrorOf(head + "k_mapping = \"x\"\n").find("unknown k_mapping"), std::string::npos);
+  EXPECT_NE(ErrorOf(head + "rotationality = 1\n").find("true or false"), std::string::npos);
+  EXPECT_NE(ErrorOf(head + "min_cone_angle_deg = 50\n").find("[0, 45)"), std::string::npos);
+  EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n[flow]\nmach = 2\n[method]\nk_mapping = \"physical\"\n")
+                .find("unified\" only"),
+            std::string::npos);
+}
+
 TEST(Job, MissingFileIsAJobError) { EXPECT_THROW(ParseJobFile("/nonexistent/job.toml"), JobError); }
 
 }  // namespace

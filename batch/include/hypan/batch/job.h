@@ -54,6 +54,15 @@ struct MethodSpec {
   double base_cp = 0;
   double harmonic_tolerance = 1e-4;  // the harmonic kernel's expansion tolerance
   int harmonic_max_level = 4;        // its subdivision limit (4^level sub-triangles)
+  // model = "unified" (docs/unified-model.md): the equivalent Mach number ("shock": 1/sin of the
+  // apex cone's shock angle; "surface": the Mach number on that cone; or a number), the Mach
+  // number of the harmonic time terms ("equivalent": M_e; "physical": M∞), the rotationality
+  // correction on or off, and the smallest local cone it corrects.
+  std::string equivalent_mach = "shock";
+  double equivalent_mach_value = 0;  // > 1 when equivalent_mach was a number
+  std::string k_mapping = "equivalent";
+  bool rotationality = true;
+  double min_cone_angle_deg = 0.5;
 };
 
 // The harmonic problem ([motion]; docs/unsteady-linear.md). Active when any k > 0 or [motion]

@@ -56,6 +56,14 @@ struct DerivativeRow {
     double CNq_plus_CNalphadot = 0, Cmq_plus_Cmalphadot = 0, CN_alphadot = 0, Cm_alphadot = 0, CN_q = 0, Cm_q = 0;
   };
   std::optional<Dynamic> dynamic;
+  // model = "unified": the equivalent Mach number, the superinclination margin it leaves
+  // (1 - β_e tan δ at the steepest active panel) and the rotationality-corrected and clamped
+  // (local cone beyond the attached range at M∞) panel counts.
+  struct Unified {
+    double mach_equivalent = 0, superinclination_margin = 0;
+    double corrected_panels = 0, clamped_panels = 0;
+  };
+  std::optional<Unified> unified;
 };
 
 // Panel pressure coefficients of one case (panel models only), in the mesh's panel order.

@@ -32,9 +32,19 @@ struct HarmonicInfluence {
 };
 
 // `k_per_length`: the reduced frequency over the reference length, ω/V in mesh units.
+// `time_mach`: the Mach number of the time terms of Eq. 11 (2ikM²φ_x - k²M²φ) when it differs from
+// the wave operator's `mach` (the unified model keeps M∞ there, docs/equivalent-mach.md); 0: `mach`.
+// With β² = mach² - 1 and M = time_mach, φ = ψ e^{-iλx} gives λ = kM²/β² and the kernel
+// cos(μR)/R with μ = kM sqrt(M² - β²)/β² (both the classical values when M = mach).
 HarmonicInfluence AssembleHarmonicInfluence(const Panels& panels, std::span<const char> active, double mach,
                                             LinearBoundaryCondition bc, double k_per_length,
                                             const kernels::HarmonicKernelOptions& kernel = {},
-                                            DodMethod method = DodMethod::kEmbreeBvh);
+                                            DodMethod method = DodMethod::kEmbreeBvh, double time_mach = 0);
+
+// The phase rate λ and oscillation rate μ above, per unit length.
+struct HarmonicRates {
+  double lambda = 0, mu = 0;
+};
+HarmonicRates HarmonicRatesOf(double mach, double k_per_length, double time_mach = 0);
 
 }  // namespace hypan::engine

@@ -22,6 +22,21 @@
 
 namespace hypan::engine {
 
+// Per-panel pressure terms added to the linear solution's Cp, each panel's own (the diagonal of
+// the aerodynamic influence matrix; no panel-to-panel influence): the unified model's
+// rotationality correction (docs/unified-model.md). With n_i the outward normal and the local
+// incidence change ε_i = -n_i·(V̂ - x̂) (steady) or n_i·(ikĥ + D_V̂h) (a motion, in the frame of the
+// moving element):
+//   steady   Cp_i += cp0_i + incidence_i ε_i
+//   motion   Cp₁_i += incidence_i ε₁_i + ik rate_i n_i·D_V̂h
+// then Cp >= -2/(γ vacuum_mach²) (the vacuum of the physical free stream; 0: the model's Mach).
+// Empty vectors: no correction.
+struct DiagonalCorrection {
+  std::vector<double> cp0, incidence, rate;
+  double vacuum_mach = 0;
+  bool empty() const { return incidence.empty(); }
+};
+
 struct SteadyLinearOptions {
   kernels::PressureRule pressure = kernels::PressureRule::kIsentropic;
   // Exact tangency by default: the mass-flux form amplifies the solution without bound as a
@@ -33,6 +48,7 @@ struct SteadyLinearOptions {
   // at every Mach number) and lies downstream of every other control point, so leaving it out
   // changes nothing upstream; its pressure is a loads option (docs/steady-linear.md).
   std::vector<std::string> passive_components{"base"};
+  DiagonalCorrection correction;
 };
 
 // One flow condition on the surface. Passive panels hold Cp = 0 and zero derivatives.
@@ -47,6 +63,9 @@ struct SteadyLinearStatistics {
   std::size_t panels = 0, active_panels = 0, nonzeros = 0, evaluations = 0;
   BlockStatistics blocks;
 };
+
+// 1 for the panels carrying singularities: those outside the `passive` components.
+std::vector<char> ActiveFlags(const Panels& panels, const std::vector<std::string>& passive);
 
 // Mach number below which every panel of `active` is subinclined: min over them of 1/|n_x|
 // (infinity if none faces the stream).

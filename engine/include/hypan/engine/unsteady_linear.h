@@ -28,6 +28,9 @@ namespace hypan::engine {
 
 struct UnsteadyLinearOptions {
   kernels::HarmonicKernelOptions kernel;
+  // Mach number of the time terms (AssembleHarmonicInfluence); 0: the steady model's. The
+  // unified model solves at M_e and keeps M∞ here (docs/equivalent-mach.md).
+  double time_mach = 0;
 };
 
 struct UnsteadyStatistics {
@@ -62,6 +65,11 @@ class PressureFunctionals {
   std::vector<std::vector<Complex>> u_;          // coefficient of the tangency right-hand side r_i
   std::vector<std::vector<Eigen::Vector3d>> q_;  // g_i ∇_v Cp_i: coefficient of a₁_i
   std::vector<std::vector<Complex>> f_;          // g_i ∂Cp/∂φ_t ik: coefficient of ĥ_i·V̂
+  // The diagonal correction (SteadyLinearOptions::correction), when there is one: n_i, and
+  // g_i incidence_i, g_i ik rate_i (coefficients of n_i·(ikĥ + D_V̂h) and n_i·D_V̂h).
+  std::vector<Eigen::Vector3d> n_;
+  std::vector<std::vector<double>> ci_;
+  std::vector<std::vector<Complex>> cr_;
 };
 
 class UnsteadyLinearModel {
@@ -96,6 +104,8 @@ class UnsteadyLinearModel {
     std::array<std::vector<Complex>, 4> phi;
     std::array<std::vector<Eigen::Vector3cd>, 4> grad;
   };
+
+  bool MeanAtVacuum(const SteadySurfaceFlow& mean, std::size_t panel) const;
 
   const SteadyLinearModel* steady_;
   double k_, ref_length_;

@@ -1,0 +1,253 @@
+#!/usr/bin/python3
+"""Validation report of the unified model (docs/validation/unified.md), from job files in jobs/:
+
+    python/unified_validation.py [--hypan build/bin/hypan] [--out docs/validation]
+
+- jobs/cone-unified-10.toml, jobs/cone-unified-20.toml: CN_alpha and the damping sums about the
+  apex against exact cone theory (`hypan cone --json`) and the plain linear model (the same job
+  with model = "linear"), paper Figs. 9-10 and 12-13;
+- jobs/ogive-cylinder-fineness-unified.toml: CN_alpha and x_cp against afterbody fineness at M 3,
+  4.24 and 5.05 (Fig. 11), with the linear model at M 3;
+- jobs/ckem-bent-nose.toml, jobs/ckem-undeflected.toml: CL, CD, Ch against CFL3D (Table 2) and Cp along the windward and
+  leeward meridians of Table 1's five conditions (Figs. 3-7).
+Writes PNG plots and unified.md (tables with the deviations) in --out.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+os.environ.setdefault("MPLBACKEND", "Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+
+# Table 2 of the paper, CFL3D (Euler) and the paper's own panel method (ZAERO), with the
+# conditions read from Table 1: Ch is proportional to the nose incidence (0, 2, 4, -2 deg) and CL
+# to the body's, which orders the rows as (body alpha, nose deflection) below.
+TABLE2 = [
+    # body alpha, deflection, CFL3D (CL, CM, CD, Ch), ZAERO (CL, CM, CD, Ch)
+    (-2.0, 2.0, (-0.076, -0.02552, 0.0553, 3.76e-7), (-0.0712, -0.02776, 0.049, 0.0)),
+    (0.0, 2.0, (0.0437, 0.0292, 0.0492, 0.00612), (0.0408, 0.02806, 0.0493, 0.00668)),
+    (2.0, 2.0, (0.1637, 0.0857, 0.0537, 0.0123), (0.1517, 0.08388, 0.057, 0.0133)),
+    (-2.0, 0.0, (-0.118, -0.0549, 0.0465, -0.00612), (-0.1125, -0.05588, 0.050, -0.00668)),
+]
+TABLE1 = [(0.0, 0.0, 3), (-2.0, 0.0, 4), (-2.0, 2.0, 5), (0.0, 2.0, 6), (2.0, 2.0, 7)]  # alpha, deflection, figure
+
+
+def run_job(hypan, job, *extra):
+    p = subprocess.run([hypan, "run", str(job), "--json", *extra], capture_output=True, text=True, timeout=1800)
+    if p.returncode not in (0, 4):  # 4: some cases failed (recorded with their reasons)
+        sys.exit(f"hypan run {job} failed ({p.returncode}): {p.stderr.strip()}")
+    return json.loads(p.stdout)
+
+
+def as_linear(job, tmp):
+    text = Path(job).read_text().replace('model = "unified"', 'model = "linear"')
+    out = Path(tmp) / (Path(job).stem + "-linear.toml")
+    out.write_text(text)
+    return out
+
+
+def exact_cone(hypan, mach, sigma):
+    p = subprocess.run([hypan, "cone", "--mach", f"{mach}", "--half-angle", f"{sigma}", "--json"],
+                       capture_output=True, text=True, timeout=60)
+    if p.returncode != 0:
+        return None
+    return json.loads(p.stdout)
+
+
+def pct(value, ref):
+    return 100.0 * (value / ref - 1.0)
+
+
+def rows_by_mach(result):
+    return {d["mach"]: d for d in result["derivatives"]}
+
+
+def cones(hypan, out, tmp, md):
+    summary = []
+    for sigma in (10, 20):
+        job = ROOT / "jobs" / f"cone-unified-{sigma}.toml"
+        uni = rows_by_mach(run_job(hypan, job))
+        lin = rows_by_mach(run_job(hypan, as_linear(job, tmp)))
+        machs = sorted(uni)
+        exact = {m: exact_cone(hypan, m, sigma) for m in machs}
+        fig, axes = plt.subplots(1, 3, figsize=(15, 4.2))
+        for ax, key, ekey, title in ((axes[0], "CN_alpha", "cn_alpha", "CN_alpha"),
+                                     (axes[1], "CNq_plus_CNalphadot", "cnq_plus_cnalphadot", "CN_q + CN_alphadot"),
+                                     (axes[2], "Cmq_plus_Cmalphadot", "cmq_plus_cmalphadot", "Cm_q + Cm_alphadot")):
+            ax.plot(machs, [exact[m][ekey] for m in machs], "k-", label="exact cone theory (Euler, first order)")
+            ax.plot(machs, [uni[m][key] for m in machs], "ro", label="hypan unified")
+            ok = [m for m in machs if lin[m]["status"] == "ok"]
+            ax.plot(ok, [lin[m][key] for m in ok], "b^--", label="hypan linear (stops: superinclined)")
+            ax.set_xscale("log")
+            ax.set_xlabel("M")
+            ax.set_title(f"{sigma} deg cone: {title} (about the apex)")
+            ax.grid(True, which="both", alpha=0.3)
+        axes[0].legend(fontsize=8)
+        fig.tight_layout()
+        png = f"unified_cone_{sigma}.png"
+        fig.savefig(out / png, dpi=110)
+        plt.close(fig)
+        md += [f"### {sigma} deg cone (`jobs/cone-unified-{sigma}.toml`)", "", f"![{sigma} deg cone]({png})", "",
+               "| M | M_e | margin | CN_alpha exact | unified | linear | CNq+CNad exact | unified | linear | "
+               "Cmq+Cmad exact | unified |",
+               "|---|---|---|---|---|---|---|---|---|---|---|"]
+        worst = [0.0, 0.0, 0.0]
+        for m in machs:
+            e, u, l = exact[m], uni[m], lin[m]
+            du = [pct(u["CN_alpha"], e["cn_alpha"]), pct(u["CNq_plus_CNalphadot"], e["cnq_plus_cnalphadot"]),
+                  pct(u["Cmq_plus_Cmalphadot"], e["cmq_plus_cmalphadot"])]
+            doubtful = bool(e["warnings"])
+            worst[0] = max(worst[0], abs(du[0]))  # the static derivative is sound up to detachment
+            if not doubtful:
+                worst[1:] = [max(w, abs(d)) for w, d in zip(worst[1:], du[1:])]
+            lin_cn = f"{l['CN_alpha']:.4f} ({pct(l['CN_alpha'], e['cn_alpha']):+.1f} %)" if l["status"] == "ok" else "superinclined"
+            lin_d = (f"{l['CNq_plus_CNalphadot']:.4f} ({pct(l['CNq_plus_CNalphadot'], e['cnq_plus_cnalphadot']):+.1f} %)"
+                     if l["status"] == "ok" else "superinclined")
+            md.append(f"| {m:g}{' *' if doubtful else ''} | {u['mach_equivalent']:.3f} | {u['superinclination_margin']:.3f} | "
+                      f"{e['cn_alpha']:.4f} | {u['CN_alpha']:.4f} ({du[0]:+.2f} %) | {lin_cn} | "
+                      f"{e['cnq_plus_cnalphadot']:.4f} | {u['CNq_plus_CNalphadot']:.4f} ({du[1]:+.2f} %) | {lin_d} | "
+                      f"{e['cmq_plus_cmalphadot']:.4f} | {u['Cmq_plus_Cmalphadot']:.4f} ({du[2]:+.2f} %) |")
+        md += ["", "\\* surface Mach number below 1.1 near detachment: the exact rate derivatives are doubtful there "
+               "(excluded from the worst damping deviations).", ""]
+        summary.append((sigma, worst))
+    return summary
+
+
+def ogive(hypan, out, tmp, md):
+    job = ROOT / "jobs" / "ogive-cylinder-fineness-unified.toml"
+    uni = run_job(hypan, job)["derivatives"]
+    lin = [d for d in run_job(hypan, as_linear(job, tmp))["derivatives"] if d["status"] == "ok"]
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+    md += ["### Tangent-ogive-cylinder vs afterbody fineness (`jobs/ogive-cylinder-fineness-unified.toml`)", "",
+           "![ogive-cylinder](unified_ogive_fineness.png)", "",
+           "| M | L_cyl/D | M_e | CN_alpha unified | x_cp/D unified | CN_alpha linear | x_cp/D linear |", "|---|---|---|---|---|---|---|"]
+    for mach, style in ((3.0, "o-"), (4.24, "s-"), (5.05, "d-")):
+        rows = sorted((d for d in uni if abs(d["mach"] - mach) < 1e-9 and d["status"] == "ok"),
+                      key=lambda d: d["body"]["cylinder_length"])
+        f = [d["body"]["cylinder_length"] for d in rows]
+        axes[0].plot(f, [d["CN_alpha"] for d in rows], style, label=f"unified M {mach:g}")
+        axes[1].plot(f, [d["xcp"] for d in rows], style, label=f"unified M {mach:g}")
+        for d in rows:
+            l = next((x for x in lin if abs(x["mach"] - mach) < 1e-9 and
+                      x["body"]["cylinder_length"] == d["body"]["cylinder_length"]), None)
+            md.append(f"| {mach:g} | {d['body']['cylinder_length']:g} | {d['mach_equivalent']:.3f} | {d['CN_alpha']:.4f} | "
+                      f"{d['xcp']:.4f} | {l['CN_alpha']:.4f} | {l['xcp']:.4f} |" if l else
+                      f"| {mach:g} | {d['body']['cylinder_length']:g} | {d['mach_equivalent']:.3f} | {d['CN_alpha']:.4f} | "
+                      f"{d['xcp']:.4f} | superinclined | |")
+    rows = sorted((d for d in lin if abs(d["mach"] - 3.0) < 1e-9), key=lambda d: d["body"]["cylinder_length"])
+    axes[0].plot([d["body"]["cylinder_length"] for d in rows], [d["CN_alpha"] for d in rows], "k^--", label="linear M 3")
+    axes[1].plot([d["body"]["cylinder_length"] for d in rows], [d["xcp"] for d in rows], "k^--", label="linear M 3")
+    for ax, t in ((axes[0], "CN_alpha (base area)"), (axes[1], "x_cp / D from the apex")):
+        ax.set_xlabel("afterbody length / D")
+        ax.set_title(t)
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "unified_ogive_fineness.png", dpi=110)
+    plt.close(fig)
+    md.append("")
+
+
+def meridians(vtp, field):
+    """(x, Cp) of the panels next to the lower (z < 0) and upper (z > 0) meridians of a half body."""
+    root = ET.parse(vtp).getroot()
+    arrays = {a.get("Name"): a for a in root.iter("DataArray")}
+    pts = [float(v) for v in root.find(".//Points/DataArray").text.split()]
+    pts = [pts[i:i + 3] for i in range(0, len(pts), 3)]
+    conn = [int(v) for v in arrays["connectivity"].text.split()]
+    offs = [int(v) for v in arrays["offsets"].text.split()]
+    cp = [float(v) for v in arrays[field].text.split()]
+    comp = [int(v) for v in arrays["component"].text.split()]
+    cells, start = [], 0
+    for i, end in enumerate(offs):
+        c = [sum(pts[j][k] for j in conn[start:end]) / (end - start) for k in range(3)]
+        cells.append((c, cp[i], comp[i]))
+        start = end
+    out = {}
+    for side, sign in (("lower", -1), ("upper", 1)):
+        # the triangles whose centroids lie within 8 deg of the meridian plane (both of each quad)
+        out[side] = sorted((c[0], p) for c, p, k in cells if sign * c[2] > 0 and abs(c[1]) < 0.14 * abs(c[2]))
+    return out
+
+
+def ckem(hypan, out, tmp, md):
+    vtp = {0.0: Path(tmp) / "ckem0.vtp", 2.0: Path(tmp) / "ckem2.vtp"}
+    cases = {0.0: run_job(hypan, ROOT / "jobs" / "ckem-undeflected.toml", "--cp", str(vtp[0.0]))["cases"],
+             2.0: run_job(hypan, ROOT / "jobs" / "ckem-bent-nose.toml", "--cp", str(vtp[2.0]))["cases"]}
+
+    def case(alpha, deflection):
+        return next(c for c in cases[deflection] if abs(c["alpha_deg"] - alpha) < 1e-9)
+
+    md += ["### CKEM bent-nose body at M 6 (`jobs/ckem-bent-nose.toml`, `jobs/ckem-undeflected.toml`) against CFL3D (paper Table 2)", "",
+           "CL, CD on q A_B; Ch of the nose about x = 7 in on q A_B L, nose-up positive. CM is not compared: Table 2 "
+           "gives it about an unstated c.g.; hypan's Cm here is about the nose tip.", "",
+           "| body alpha | nose alpha | CL CFL3D | paper | hypan | CD CFL3D | paper | hypan | Ch CFL3D | paper | hypan | "
+           "hypan Cm (tip) |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    devs = []
+    for alpha, defl, cfd, paper in TABLE2:
+        c = case(alpha, defl)
+        dl, dd = pct(c["CL"], cfd[0]), pct(c["CD"], cfd[2])
+        dh = pct(c["Ch"], cfd[3]) if abs(cfd[3]) > 1e-4 else float("nan")
+        devs.append((alpha, defl, dl, dd, dh))
+        md.append(f"| {alpha:g} | {alpha + defl:g} | {cfd[0]:.4f} | {paper[0]:.4f} | {c['CL']:.4f} ({dl:+.0f} %) | "
+                  f"{cfd[2]:.4f} | {paper[2]:.4f} | {c['CD']:.4f} ({dd:+.0f} %) | {cfd[3]:.2e} | {paper[3]:.2e} | "
+                  f"{c['Ch']:.2e}{'' if dh != dh else f' ({dh:+.0f} %)'} | {c['Cm']:.4f} |")
+    md.append("")
+    fig, axes = plt.subplots(1, 5, figsize=(22, 4), sharey=True)
+    for ax, (alpha, defl, figure) in zip(axes, TABLE1):
+        m = meridians(vtp[defl], f"Cp M=6 alpha={alpha:g} beta=0")
+        for side, style in (("lower", "r."), ("upper", "b.")):
+            ax.plot([x for x, _ in m[side]], [p for _, p in m[side]], style, ms=3,
+                    label=f"{side} meridian (windward at alpha {'>' if side == 'lower' else '<'} 0)")
+        ax.set_title(f"Fig. {figure}: body {alpha:g}, nose {alpha + defl:g} deg")
+        ax.set_xlabel("x [in]")
+        ax.grid(True, alpha=0.3)
+    axes[0].set_ylabel("Cp")
+    axes[0].legend()
+    fig.tight_layout()
+    fig.savefig(out / "unified_ckem_cp.png", dpi=100)
+    plt.close(fig)
+    md += ["Cp of the panels along the lower and upper meridians (the paper's Figs. 3-7; its CFL3D curves are given "
+           "only as figures). Behind the bent nose's junction the constant-source panels show the linear "
+           "method's saw-tooth response to the slope kink:", "",
+           "![CKEM Cp](unified_ckem_cp.png)", ""]
+    return devs
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--hypan", default=str(ROOT / "build" / "bin" / "hypan"))
+    ap.add_argument("--out", default=str(ROOT / "docs" / "validation"))
+    a = ap.parse_args()
+    out = Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    md = ["# Unified model: validation", "",
+          "Generated by `python/unified_validation.py` from the job files named below (`hypan run --json`) and "
+          "`hypan cone --json`; method and decisions: docs/unified-model.md. Per radian, rates per q L/V, base "
+          "area and body length unless stated.", ""]
+    with tempfile.TemporaryDirectory() as tmp:
+        body = []
+        summary = cones(a.hypan, out, tmp, body)
+        ogive(a.hypan, out, tmp, body)
+        devs = ckem(a.hypan, out, tmp, body)
+    md += ["## Summary", "", "| case | quantity | worst deviation from the reference | target |", "|---|---|---|---|"]
+    for sigma, w in summary:
+        md.append(f"| {sigma} deg cone, detachment to M 20 | CN_alpha vs exact | {w[0]:.2f} % | 3 % |")
+        md.append(f"| {sigma} deg cone | CNq+CNad, Cmq+Cmad vs Brong | {w[1]:.2f} %, {w[2]:.2f} % | 10 % |")
+    for alpha, defl, dl, dd, dh in devs:
+        md.append(f"| CKEM body {alpha:g}, nose {alpha + defl:g} | CL, CD, Ch vs CFL3D | {dl:+.0f} %, {dd:+.0f} %, "
+                  f"{'n/a (CFL3D ~ 0)' if dh != dh else f'{dh:+.0f} %'} | 7 % |")
+    md += [""] + body
+    (out / "unified.md").write_text("\n".join(md) + "\n")
+    print(f"wrote {out / 'unified.md'}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,230 @@
+// The unified model (docs/unified-model.md): the linear chain at the equivalent Mach number plus
+// the local pulsating-cone rotationality correction, against exact Euler cone theory (Taylor-
+// Maccoll, first-order incidence, Brong's rates) and against its own consistency conditions.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "hypan/engine/bodies.h"
+#include "hypan/engine/cone_theory.h"
+#include "hypan/engine/errors.h"
+#include "hypan/engine/loads.h"
+#include "hypan/engine/motion.h"
+#include "hypan/engine/panels.h"
+#include "hypan/engine/steady_linear.h"
+#include "hypan/engine/unified_model.h"
+#include "hypan/engine/unsteady_linear.h"
+#include "hypan/engine/unsteady_loads.h"
+#include "support/test_bodies.h"
+
+namespace hypan::engine {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+constexpr double kRateK = 1e-3;
+
+struct ConeResult {
+  double cn_alpha = 0, damping = 0, m_damping = 0;
+  UnifiedSetup setup;
+};
+
+// A unit-length cone's CN_α and (with rates) damping sums about `pivot`, by the unified model.
+ConeResult UnifiedCone(const Panels& p, double sigma_deg, double mach, bool rates, double pivot = 0,
+                       const UnifiedOptions& uo = {}) {
+  const double rb = std::tan(sigma_deg * kDeg);
+  const LoadReference ref{std::numbers::pi * rb * rb, 1.0, Eigen::Vector3d(pivot, 0, 0)};
+  const std::vector<bool> include = ForebodyComponents(p, false);
+  ConeResult r;
+  r.setup = PrepareUnified(p, mach, 1.0, SteadyLinearOptions{}, UnsteadyLinearOptions{}, uo, rates);
+  const SteadyLinearModel m(p, r.setup.equivalent.mach, r.setup.steady);
+  const SteadySurfaceFlow f = m.Solve(0, 0);
+  r.cn_alpha = IntegrateLoads(p, f.cp_alpha, ref, include).CN;
+  if (rates) {
+    UnsteadyLinearModel u(m, kRateK, 1.0, r.setup.unsteady);
+    const std::size_t pitch = u.AddMotion(PitchMotion(p, pivot, 1.0));
+    const ComplexBodyLoads l = IntegrateComplexLoads(p, u.Pressure(f, pitch).cp, ref, include);
+    r.damping = l.im.CN / kRateK;
+    r.m_damping = l.im.Cm / kRateK;
+  }
+  return r;
+}
+
+ConeReport Exact(double sigma_deg, double mach, double pivot = 0) {
+  ConeQuery q;
+  q.mach = mach;
+  q.half_angle = sigma_deg * kDeg;
+  q.pivot_over_length = pivot;
+  return SolveConeTheory(q);
+}
+
+// Paper Figs. 9-10: CN_α of 10 and 20 deg cones from near shock detachment to M 20. The in-phase
+// correction subtracts the closed-form linear cone at M_e, so what remains is the panel method's
+// own discretisation error against that cone: measured 0.01-0.49 % on this 24 x 32 mesh (the
+// issue's target is 3 %; the guard is 1 %).
+TEST(UnifiedModel, ConeNormalForceSlopeFollowsEulerFromDetachmentToMach20) {
+  const struct {
+    double sigma;
+    std::vector<double> mach;
+  } cases[] = {{10, {1.1, 1.5, 3, 6, 10, 20}}, {20, {1.3, 2, 4, 10, 20}}};
+  for (const auto& c : cases) {
+    const Panels p = MakePanels(MakeBody(testing_support::Cone(c.sigma, 24, 32, true)));
+    for (double M : c.mach) {
+      const ConeResult r = UnifiedCone(p, c.sigma, M, false);
+      const double exact = Exact(c.sigma, M).statics.cn_alpha;
+      EXPECT_NEAR(r.cn_alpha / exact, 1.0, 0.01) << c.sigma << " deg, M " << M;
+      EXPECT_GT(r.setup.margin, 0.1) << c.sigma << " deg, M " << M;
+      EXPECT_EQ(r.setup.clamped_panels, 0u);
+    }
+  }
+}
+
+// Paper Figs. 12-13: the damping sums about the apex and about x = 0.6 l, on a mesh (30 x 40) other
+// than the reference cones' (24 x 32), so the rate term's linear value is not the body's own.
+// Measured within 1.5 % of Brong's exact first-order theory; the target is 10 %, the guard 3 %.
+TEST(UnifiedModel, ConeDampingFollowsBrongFromDetachmentToMach20) {
+  const struct {
+    double sigma;
+    std::vector<double> mach;
+  } cases[] = {{10, {1.5, 3, 10, 20}}, {20, {2, 6, 20}}};
+  for (const auto& c : cases) {
+    const Panels p = MakePanels(MakeBody(testing_support::Cone(c.sigma, 30, 40, true)));
+    for (double M : c.mach)
+      for (double pivot : {0.0, 0.6}) {
+        const ConeResult r = UnifiedCone(p, c.sigma, M, true, pivot);
+        const ConeReport e = Exact(c.sigma, M, pivot);
+        EXPECT_NEAR(r.damping / e.dynamic.CnqPlusCnalphadot(), 1.0, 0.03) << c.sigma << " deg, M " << M << " pivot " << pivot;
+        EXPECT_NEAR(r.m_damping / e.dynamic.CmqPlusCmalphadot(), 1.0, 0.03) << c.sigma << " deg, M " << M << " pivot " << pivot;
+      }
+  }
+}
+
+// The correction switched off leaves the plain linear chain at M_e, panel for panel.
+TEST(UnifiedModel, WithoutTheCorrectionItIsTheLinearModelAtTheEquivalentMach) {
+  const Panels p = MakePanels(MakeBody(testing_support::OgiveCylinder(3.0, 1.0, 4.0)));
+  UnifiedOptions off;
+  off.correction = false;
+  const UnifiedSetup s = PrepareUnified(p, 6.0, 7.0, {}, {}, off, false);
+  EXPECT_EQ(s.corrected_panels, 0u);
+  const SteadyLinearModel a(p, s.equivalent.mach, s.steady), b(p, s.equivalent.mach);
+  const SteadySurfaceFlow fa = a.Solve(2 * kDeg, 0), fb = b.Solve(2 * kDeg, 0);
+  for (std::size_t i = 0; i < p.count; ++i) {
+    const double vac = -2 / (1.4 * 36);  // the M∞ vacuum bound the unified model keeps
+    EXPECT_NEAR(fa.cp[i], std::max(fb.cp[i], vac), 1e-14);
+  }
+}
+
+// The chain's closed-form cone: with the classical BC and linear pressure it is cone_linear.h.
+TEST(UnifiedModel, ChainConeIsTheLinearConeForTheClassicalChoices) {
+  SteadyLinearOptions o;
+  o.pressure = kernels::PressureRule::kLinear;
+  o.boundary_condition = LinearBoundaryCondition::kRadialVelocity;
+  for (double M : {1.5, 3.0})
+    for (double s : {5.0, 12.0}) {
+      const ChainCone c = LinearChainCone(M, s * kDeg, o);
+      const LinearCone l = SolveLinearCone(M, s * kDeg, 0, LinearBoundaryCondition::kRadialVelocity,
+                                           LinearPressureRule::kLinear);
+      EXPECT_NEAR(c.cp, l.cp, 1e-14);
+      EXPECT_NEAR(c.cp_alpha, l.cp_alpha, 1e-13);
+    }
+  EXPECT_THROW(LinearChainCone(5.0, 15 * kDeg, o), SuperinclinedError);
+}
+
+// A pitch at k -> 0 is a change of incidence for the corrected model as for the linear one: the
+// motion's diagonal terms agree with the steady ones panel for panel (ogive-cylinder at M 6).
+TEST(UnifiedModel, PitchAtVanishingFrequencyIsTheCorrectedIncidenceDerivative) {
+  BodySpec s = testing_support::OgiveCylinder(3.0, 1.0, 3.0);
+  s.axial_panels = 24;
+  s.circumferential_panels = 16;
+  s.half_body = true;
+  const Panels p = MakePanels(MakeBody(s));
+  const UnifiedSetup u = PrepareUnified(p, 6.0, 6.0, {}, {}, {}, true);
+  EXPECT_GT(u.corrected_panels, 0u);
+  const SteadyLinearModel m(p, u.equivalent.mach, u.steady);
+  UnsteadyLinearModel h(m, 1e-7, 6.0, u.unsteady);
+  const std::size_t pitch = h.AddMotion(PitchMotion(p, 2.0, 6.0));
+  const SteadySurfaceFlow f = m.Solve(3 * kDeg, 0);
+  const UnsteadySurfaceFlow c = h.Pressure(f, pitch);
+  double scale = 0, worst = 0;
+  for (std::size_t i = 0; i < p.count; ++i) {
+    scale = std::max(scale, std::abs(f.cp_alpha[i]));
+    worst = std::max(worst, std::abs(c.cp[i] - f.cp_alpha[i]));
+  }
+  EXPECT_LT(worst, 1e-5 * scale);
+}
+
+// Loads, hinge moments and generalized forces through the adjoint functionals carry the diagonal
+// correction exactly as the direct solve does (bent nose at M 6, incidence, rigid and vertex modes).
+TEST(UnifiedModel, AdjointFunctionalsIncludeTheCorrection) {
+  BodySpec s = testing_support::OgiveCylinder(2.0, 0.6, 1.5);
+  s.kind = "bent-nose";
+  s.nose_deflection_deg = 2;
+  s.axial_panels = 14;
+  s.circumferential_panels = 12;
+  const SurfaceMesh mesh = MakeBody(s);
+  const Panels p = MakePanels(mesh);
+  const UnifiedSetup u = PrepareUnified(p, 6.0, 3.5, {}, {}, {}, true);
+  const SteadyLinearModel steady(p, u.equivalent.mach, u.steady);
+  UnsteadyLinearModel model(steady, 0.5, 3.5, u.unsteady);
+  const LoadReference ref{0.28, 3.5, Eigen::Vector3d(1.7, 0, 0)};
+  const std::vector<bool> fore = ForebodyComponents(p, false);
+  std::vector<Eigen::Vector3d> bend(mesh.vertices.size());
+  for (std::size_t v = 0; v < bend.size(); ++v) bend[v] = {0, 0, 0.1 * std::pow(mesh.vertices[v].x() / 3.5, 2)};
+  const std::vector<MotionField> motions{PitchMotion(p, 1.2, 3.5), PlungeMotion(p, 3.5),
+                                         VertexMotion(mesh, p, "bend", bend, 3.5)};
+  std::vector<std::vector<double>> w = LoadWeights(p, ref, fore);
+  for (const auto& m : motions) w.push_back(GeneralizedForceWeights(p, m, ref, fore));
+  const SteadySurfaceFlow f = steady.Solve(3 * kDeg, 1 * kDeg);
+  const PressureFunctionals fun = model.Functionals(f, w);
+  for (const auto& m : motions) {
+    const std::vector<Complex> fast = fun.Evaluate(m);
+    const UnsteadySurfaceFlow c = model.Pressure(f, model.AddMotion(m));
+    const ComplexBodyLoads l = IntegrateComplexLoads(p, c.cp, ref, fore);
+    std::vector<Complex> direct{{l.re.CN, l.im.CN}, {l.re.CA, l.im.CA}, {l.re.CY, l.im.CY},
+                                {l.re.Cm, l.im.Cm}, {l.re.Cn, l.im.Cn}, {l.re.Cl, l.im.Cl}};
+    for (const auto& mi : motions) direct.push_back(GeneralizedForce(p, c.cp, mi, ref, fore));
+    double scale = 0;
+    for (const Complex& d : direct) scale = std::max(scale, std::abs(d));
+    for (std::size_t o = 0; o < fast.size(); ++o)
+      EXPECT_NEAR(std::abs(fast[o] - direct[o]), 0.0, 1e-10 * scale) << m.name << " output " << o;
+  }
+}
+
+// Local cones steeper than the attached range at M∞ are clamped to its edge and flagged; nothing
+// becomes NaN. A face normal to the stream stays superinclined at any M_e: the linear model refuses it.
+TEST(UnifiedModel, DetachedLocalConesAreClampedAndFlagged) {
+  const Panels p = MakePanels(MakeBody(testing_support::Cone(20, 12, 16, true)));
+  const ConeResult r = UnifiedCone(p, 20, 1.15, false);  // a 20 deg cone detaches below about M 1.2
+  EXPECT_EQ(r.setup.clamped_panels, r.setup.corrected_panels);
+  EXPECT_GT(r.setup.clamped_panels, 0u);
+  EXPECT_NE(r.setup.warning.find("attached-cone range"), std::string::npos);
+  EXPECT_TRUE(std::isfinite(r.cn_alpha));
+
+  BodySpec frustum;
+  frustum.kind = "frustum";
+  frustum.half_angle_deg = 10;
+  frustum.nose_radius_ratio = 0.5;
+  frustum.axial_panels = 8;
+  frustum.circumferential_panels = 12;
+  const Panels q = MakePanels(MakeBody(frustum));
+  const UnifiedSetup s = PrepareUnified(q, 4.0, 1.0, {}, {}, {}, false);
+  EXPECT_THROW(SteadyLinearModel(q, s.equivalent.mach, s.steady), SuperinclinedError);
+}
+
+// The option that keeps M∞ in the harmonic time terms: the chain's damping then falls with M∞ and
+// changes sign (which is why the default maps them to M_e), while the corrected result is still
+// anchored to the exact cone.
+TEST(UnifiedModel, PhysicalTimeTermsOption) {
+  const Panels p = MakePanels(MakeBody(testing_support::Cone(20, 24, 32, true)));
+  UnifiedOptions plain, plain_physical, physical;
+  plain.correction = plain_physical.correction = false;
+  plain_physical.physical_time_terms = physical.physical_time_terms = true;
+  const double exact = Exact(20, 20).dynamic.CnqPlusCnalphadot();
+  EXPECT_GT(UnifiedCone(p, 20, 20, true, 0, plain).damping, 0.5 * exact);
+  EXPECT_LT(UnifiedCone(p, 20, 20, true, 0, plain_physical).damping, 0.0);
+  EXPECT_NEAR(UnifiedCone(p, 20, 20, true, 0, physical).damping / exact, 1.0, 0.03);
+}
+
+}  // namespace
+}  // namespace hypan::engine
