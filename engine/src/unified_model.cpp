@@ -111,6 +111,10 @@ UnifiedSetup PrepareUnified(const Panels& p, double mach, double ref_length, con
   if (o.equivalent_mach > 1) {
     s.equivalent.mach = o.equivalent_mach;
     s.equivalent.cone_half_angle = steepest;
+  } else if (steepest < std::max(o.min_half_angle, spec.s_min * detach)) {
+    // No panel steeper than the smallest local cone: nothing to transform or correct.
+    s.equivalent.mach = mach;
+    s.equivalent.cone_half_angle = steepest;
   } else {
     s.equivalent = ChooseEquivalentMach(mach, std::min(steepest, attached_max), base.gamma, o.rule);
   }
