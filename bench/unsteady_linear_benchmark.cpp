@@ -16,12 +16,7 @@ namespace {
 
 using namespace hypan::engine;
 
-Panels Ogive() {
-  BodySpec s = hypan::testing_support::OgiveCylinder(3.0, 1.0, 7.0);
-  s.axial_panels = 63;
-  s.circumferential_panels = 32;
-  return MakePanels(MakeBody(s));
-}
+Panels Ogive() { return MakePanels(MakeBody(hypan::testing_support::BenchmarkOgiveCylinder())); }
 
 // Args: Mach x 10, k x 100.
 void BM_UnsteadyCase(benchmark::State& state) {

@@ -493,13 +493,13 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
     }
     if (const auto* n = method->get("equivalent_mach")) {
       if (const auto v = n->value<std::string>()) {
-        if (*v != "shock" && *v != "surface")
-          r.Fail(n->source(), "'equivalent_mach' must be \"shock\", \"surface\" or a Mach number > 1");
+        if (*v != "local" && *v != "shock" && *v != "surface")
+          r.Fail(n->source(), "'equivalent_mach' must be \"local\", \"shock\", \"surface\" or a Mach number > 1");
         job.method.equivalent_mach = *v;
       } else {
         job.method.equivalent_mach_value = r.Number(*n, "equivalent_mach");
         if (!(job.method.equivalent_mach_value > 1))
-          r.Fail(n->source(), "'equivalent_mach' must be \"shock\", \"surface\" or a Mach number > 1");
+          r.Fail(n->source(), "'equivalent_mach' must be \"local\", \"shock\", \"surface\" or a Mach number > 1");
         job.method.equivalent_mach = "value";
       }
     }

@@ -71,6 +71,7 @@ int MotionIndex(const std::vector<engine::MotionField>& motions, const std::stri
 
 engine::UnifiedOptions UnifiedOptionsOf(const MethodSpec& m) {
   engine::UnifiedOptions o;
+  o.local = m.equivalent_mach == "local";
   o.rule = m.equivalent_mach == "surface" ? engine::EquivalentMachRule::kSurfaceMach : engine::EquivalentMachRule::kShockAngle;
   o.equivalent_mach = m.equivalent_mach == "value" ? m.equivalent_mach_value : 0;
   o.physical_time_terms = m.k_mapping == "physical";

@@ -201,9 +201,12 @@ SurfaceMesh MakeBody(const BodySpec& s) {
     mesh.mirror_y = s.half_body;
     return mesh;
   }
-  // Bent nose: the body ahead of the hinge station turns rigidly, nose-up, about the y-parallel
-  // axis through (xh, 0, 0). The hinge station carries two coincident rings — the turned one ends
-  // the nose, the fixed one starts the afterbody — joined by the ruled strip between them.
+  // Bent nose: the body ahead of the hinge station is bent nose-up by shearing it about the
+  // hinge station, z' = z + (x_h - x) tan d: the nose axis turns by d, the hinge ring stays where
+  // it is, so nose and afterbody meet in a slope kink of d without a gap, a step or a fold. (A
+  // rigid rotation about (x_h, 0, 0) moves the nose's last ring aft of the station above the axis
+  // and ahead of it below, which needs a strip below and folds the surface above; the two differ
+  // in shape by O(d^2): 6e-4 at 2 deg.) The duplicated hinge ring then coincides and is welded.
   const double xh = s.hinge_x >= 0 ? s.hinge_x : s.nose_length;
   Require(xh > 0 && xh < BodyLength(s), "hinge_x", "hinge_x must lie strictly inside the body");
   const std::size_t hinge_segment = SplitProfileAt(profile, xh);
@@ -211,28 +214,12 @@ SurfaceMesh MakeBody(const BodySpec& s) {
   std::vector<std::size_t> first_vertex;
   SurfaceMesh mesh = RevolveProfile(profile, s.axial_panels, s.circumferential_panels, s.closed_base,
                                     &first_vertex, s.half_body);
-  const double d = s.nose_deflection_deg * kDeg, c = std::cos(d), sn = std::sin(d);
-  const std::size_t turned_end = first_vertex[hinge_segment];
-  const double tol = 1e-12 * BodyLength(s);
-  // The nose's last ring and the afterbody's first, paired by position before the turn.
-  std::vector<std::pair<std::size_t, std::size_t>> hinge_pairs;
-  for (std::size_t j = turned_end; j < mesh.vertices.size(); ++j) {
-    if (std::abs(mesh.vertices[j].x() - xh) > tol) continue;
-    for (std::size_t i = 0; i < turned_end; ++i)
-      if ((mesh.vertices[i] - mesh.vertices[j]).norm() <= tol) hinge_pairs.emplace_back(i, j);
-  }
-  for (std::size_t i = 0; i < turned_end; ++i) {
+  const double slope = std::tan(s.nose_deflection_deg * kDeg);
+  for (std::size_t i = 0; i < first_vertex[hinge_segment]; ++i) {
     Eigen::Vector3d& v = mesh.vertices[i];
-    const double dx = v.x() - xh, z = v.z();
-    v.x() = xh + dx * c + z * sn;
-    v.z() = z * c - dx * sn;
+    v.z() += (xh - v.x()) * slope;
   }
-  // Where the turned ring moved aft of the hinge station (the side the nose turns away from), the
-  // strip between the rings would fold back under the nose and the afterbody's first panels would
-  // overlap it: the afterbody starts at the turned ring there instead (its strip triangles
-  // degenerate and are dropped by the weld). On the hinge line (z = 0) the rings coincide anyway.
-  for (const auto& [i, j] : hinge_pairs)
-    if (mesh.vertices[i].x() > xh) mesh.vertices[j] = mesh.vertices[i];
+  const double tol = 1e-12 * BodyLength(s);
   WeldVertices(mesh, tol);
   mesh.mirror_y = s.half_body;
   return mesh;

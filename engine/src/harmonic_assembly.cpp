@@ -24,14 +24,15 @@ HarmonicRates HarmonicRatesOf(double mach, double k_per_length, double time_mach
 HarmonicInfluence AssembleHarmonicInfluence(const Panels& p, std::span<const char> active, double mach,
                                             LinearBoundaryCondition bc, double k_per_length,
                                             const kernels::HarmonicKernelOptions& kernel, DodMethod method,
-                                            double time_mach) {
+                                            double time_mach, std::span<const double> panel_mach) {
   if (!(k_per_length >= 0) || !std::isfinite(k_per_length))
     throw InputError("k", fmt::format("the reduced frequency must be finite and >= 0 (got {})", k_per_length));
-  const influence::PanelGeometry g = influence::Prepare(p, active, mach, bc);
+  const influence::PanelGeometry g = influence::Prepare(p, active, mach, bc, panel_mach);
   InfluencePattern pat = BuildInfluencePattern(p, active, mach, method);
   const std::size_t n = p.count;
-  const HarmonicRates rates = HarmonicRatesOf(mach, k_per_length, time_mach);
-  const double lambda = rates.lambda, mu = rates.mu;
+  std::vector<HarmonicRates> rates(n);  // per source panel
+  for (std::size_t j = 0; j < n; ++j)
+    rates[j] = HarmonicRatesOf(panel_mach.empty() ? mach : panel_mach[j], k_per_length, time_mach);
 
   HarmonicInfluence out;
   SparseRowsT<Complex>& A = out.normalwash;
@@ -60,8 +61,9 @@ HarmonicInfluence AssembleHarmonicInfluence(const Panels& p, std::span<const cha
       const auto& v = g.vertices[j];
       const Point3 at = mirror ? Mirror(x) : x;
       const bool self = !mirror && j == i;
+      const double lambda = rates[j].lambda;
       const kernels::HarmonicSourceIntegral h =
-          kernels::HarmonicSourceGradient(g.frames[j], v[0], v[1], v[2], at, self, mu, kernel);
+          kernels::HarmonicSourceGradient(g.frames[j], v[0], v[1], v[2], at, self, rates[j].mu, kernel);
       const double ys = mirror ? -1.0 : 1.0;
       const Complex phase = std::polar(1.0, -lambda * (x.x - p.centroid[0][j])) * (-kInv2Pi);
       const Complex vx = phase * Complex(h.grad.x, -lambda * h.psi), vy = phase * (ys * h.grad.y),

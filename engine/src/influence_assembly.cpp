@@ -80,8 +80,9 @@ InfluencePattern BuildInfluencePattern(const Panels& p, std::span<const char> ac
 }
 
 InfluenceMatrices AssembleSteadyInfluence(const Panels& p, std::span<const char> active, double mach,
-                                          LinearBoundaryCondition bc, DodMethod method) {
-  const PanelGeometry g = Prepare(p, active, mach, bc);
+                                          LinearBoundaryCondition bc, DodMethod method,
+                                          std::span<const double> panel_mach) {
+  const PanelGeometry g = Prepare(p, active, mach, bc, panel_mach);
   const std::size_t n = p.count;
 
   InfluencePattern pat = BuildInfluencePattern(p, active, mach, method);

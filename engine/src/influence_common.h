@@ -31,11 +31,14 @@ inline Eigen::Vector3d AtE(const std::array<AlignedDoubles, 3>& soa, std::size_t
   return {soa[0][i], soa[1][i], soa[2][i]};
 }
 
-inline PanelGeometry Prepare(const Panels& p, std::span<const char> active, double mach, LinearBoundaryCondition bc) {
+// `panel_mach`: the wave operator's Mach number per source panel (empty: `mach` for all).
+inline PanelGeometry Prepare(const Panels& p, std::span<const char> active, double mach, LinearBoundaryCondition bc,
+                             std::span<const double> panel_mach = {}) {
   if (active.size() != p.count)
     throw InputError("active", fmt::format("{} flags for {} panels", active.size(), p.count));
+  if (!panel_mach.empty() && panel_mach.size() != p.count)
+    throw InputError("panel_mach", fmt::format("{} Mach numbers for {} panels", panel_mach.size(), p.count));
   if (!(mach > 1)) throw InputError("mach", fmt::format("the supersonic kernel needs M > 1 (got {})", mach));
-  const double B = std::sqrt(mach * mach - 1);
   PanelGeometry g;
   g.frames.resize(p.count);
   g.vertices.resize(p.count);
@@ -43,13 +46,15 @@ inline PanelGeometry Prepare(const Panels& p, std::span<const char> active, doub
   for (std::size_t j = 0; j < p.count; ++j) {
     g.vertices[j] = {At(p.v0, j), At(p.v1, j), At(p.v2, j)};
     const Eigen::Vector3d n = AtE(p.normal, j);
-    g.receivers[j] = {TangencyVector(bc, n, mach), AtE(p.tangent1, j), AtE(p.tangent2, j)};
+    const double mj = panel_mach.empty() ? mach : panel_mach[j];
+    if (!(mj > 1)) throw InputError("panel_mach", fmt::format("panel {}: the supersonic kernel needs M > 1 (got {})", j, mj));
+    g.receivers[j] = {TangencyVector(bc, n, mj), AtE(p.tangent1, j), AtE(p.tangent2, j)};
     if (!active[j]) continue;
     const auto& v = g.vertices[j];
-    g.frames[j] = kernels::MakeSupersonicPanelFrame(v[0], v[1], v[2], B);
+    g.frames[j] = kernels::MakeSupersonicPanelFrame(v[0], v[1], v[2], std::sqrt(mj * mj - 1));
     if (g.frames[j].status != kernels::PanelInclination::kSubinclined)
       throw SuperinclinedError(fmt::format("panel {} is not subinclined at M = {} (1 - M^2 n_x^2 = {:.3g})", j,
-                                           mach, g.frames[j].q),
+                                           mj, g.frames[j].q),
                                1.0 / std::max(std::abs(g.frames[j].n.x), 1e-300));
   }
   return g;

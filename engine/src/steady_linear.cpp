@@ -55,10 +55,19 @@ SteadyLinearModel::SteadyLinearModel(const Panels& panels, double mach, const St
   if (stats_.active_panels == 0) throw InputError("mesh", "no panel carries singularities (all are passive)");
 
   // Superinclination: report the steepest active panel and where the geometry becomes admissible.
-  const double m2 = mach * mach;
+  if (!options.panel_mach.empty() && options.panel_mach.size() != n)
+    throw InputError("panel_mach", fmt::format("{} Mach numbers for {} panels", options.panel_mach.size(), n));
+  double dod_mach = mach;  // the widest cone of the sources: the domain of dependence
+  for (std::size_t i = 0; i < options.panel_mach.size(); ++i)
+    if (active_[i]) {
+      if (!(options.panel_mach[i] > 1) || !std::isfinite(options.panel_mach[i]))
+        throw InputError("panel_mach", fmt::format("panel {}: Mach number {} is not > 1", i, options.panel_mach[i]));
+      dod_mach = std::min(dod_mach, options.panel_mach[i]);
+    }
   std::size_t bad = 0, worst = n;
   for (std::size_t i = 0; i < n; ++i) {
     if (!active_[i]) continue;
+    const double m2 = PanelMach(i) * PanelMach(i);
     const double q = 1 - m2 * p.normal[0][i] * p.normal[0][i];
     if (q <= kMinInclinationMargin) {
       ++bad;
@@ -78,7 +87,8 @@ SteadyLinearModel::SteadyLinearModel(const Panels& panels, double mach, const St
         admissible);
   }
 
-  InfluenceMatrices m = AssembleSteadyInfluence(p, active_, mach, options.boundary_condition, options.dod);
+  InfluenceMatrices m =
+      AssembleSteadyInfluence(p, active_, dod_mach, options.boundary_condition, options.dod, options.panel_mach);
   stats_.nonzeros = m.normalwash.Nonzeros();
   stats_.evaluations = m.evaluations;
   BlockTriangularSolver solver;
@@ -93,7 +103,7 @@ SteadyLinearModel::SteadyLinearModel(const Panels& panels, double mach, const St
   for (std::size_t i = 0; i < n; ++i) {
     if (!active_[i]) continue;
     const auto r = static_cast<Eigen::Index>(i);
-    w[i] = TangencyVector(options.boundary_condition, p.Normal(i), mach);
+    w[i] = TangencyVector(options.boundary_condition, p.Normal(i), PanelMach(i));
     rhs(r, 0) = -p.normal[0][i];
     rhs(r, 1) = -w[i].x();
     rhs(r, 2) = -w[i].y();
@@ -162,7 +172,7 @@ SteadySurfaceFlow SteadyLinearModel::Solve(double alpha, double beta) const {
       return Eigen::Vector3d(da.x() * velocity_[1][i] + da.y() * velocity_[2][i] + da.z() * velocity_[3][i] + da);
     };
     const kernels::PressureGradient g =
-        kernels::PressureCoefficientGradient(options_.pressure, v.x(), v.y(), v.z(), mach_, options_.gamma);
+        kernels::PressureCoefficientGradient(options_.pressure, v.x(), v.y(), v.z(), PanelMach(i), options_.gamma);
     const Eigen::Vector3d dcp{g.d_u, g.d_v, g.d_w};
     f.cp[i] = g.value.cp;
     f.cp_alpha[i] = dcp.dot(rate(a_alpha));

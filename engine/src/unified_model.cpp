@@ -108,7 +108,27 @@ UnifiedSetup PrepareUnified(const Panels& p, double mach, double ref_length, con
   // M_e from the steepest panel's cone (clamped to the attached range: its panels are then
   // flagged, and a panel still superinclined at M_e fails the case in the linear model).
   const double steepest = SteepestInclination(p, active);
-  if (o.equivalent_mach > 1) {
+  const double mu_inf = std::asin(1 / mach), s_low = spec.s_min * detach;
+  const double theta_low = table.Lookup(mach, s_low).shock_angle;
+  // The shock-angle Mach number of a cone of half-angle δ at M∞: from the table, and between
+  // δ = 0 (the Mach angle: M∞) and the table's first node linearly in δ.
+  auto local_mach = [&](double delta) {
+    delta = std::min(delta, attached_max);
+    const double theta = delta < s_low ? mu_inf + (theta_low - mu_inf) * delta / s_low
+                                       : table.Lookup(mach, delta).shock_angle;
+    return std::min(mach, 1 / std::sin(theta));
+  };
+  if (o.local && !(o.equivalent_mach > 1)) {
+    s.steady = base;
+    s.steady.panel_mach.assign(p.count, mach);
+    s.equivalent.mach = mach;
+    s.equivalent.cone_half_angle = steepest;
+    for (std::size_t i = 0; i < p.count; ++i) {
+      if (!active[i]) continue;
+      s.steady.panel_mach[i] = local_mach(std::asin(std::min(1.0, std::abs(p.normal[0][i]))));
+      s.equivalent.mach = std::min(s.equivalent.mach, s.steady.panel_mach[i]);
+    }
+  } else if (o.equivalent_mach > 1) {
     s.equivalent.mach = o.equivalent_mach;
     s.equivalent.cone_half_angle = steepest;
   } else if (steepest < std::max(o.min_half_angle, spec.s_min * detach)) {
@@ -119,12 +139,15 @@ UnifiedSetup PrepareUnified(const Panels& p, double mach, double ref_length, con
     s.equivalent = ChooseEquivalentMach(mach, std::min(steepest, attached_max), base.gamma, o.rule);
   }
   const double me = s.equivalent.mach;
+  const std::vector<double> panel_mach = std::move(s.steady.panel_mach);
+  auto mach_of = [&](std::size_t i) { return panel_mach.empty() ? me : panel_mach[i]; };
   s.margin = 1;
   for (std::size_t i = 0; i < p.count; ++i)
-    if (active[i] && p.normal[0][i] < 0)
-      s.margin = std::min(s.margin, SuperinclinationMargin(me, std::asin(std::min(1.0, -p.normal[0][i]))));
+    if (active[i])
+      s.margin = std::min(s.margin, SuperinclinationMargin(mach_of(i), std::asin(std::min(1.0, std::abs(p.normal[0][i])))));
 
   s.steady = base;
+  s.steady.panel_mach = panel_mach;
   s.unsteady = unsteady_base;
   s.unsteady.time_mach = o.physical_time_terms ? mach : 0;
   s.steady.correction = {};
@@ -162,9 +185,11 @@ UnifiedSetup PrepareUnified(const Panels& p, double mach, double ref_length, con
     axis = single ? kernels::UniformAxis{lo, 0, 1}
                   : kernels::UniformAxis{lo, (hi - lo) / (o.rate_nodes - 1), static_cast<std::size_t>(o.rate_nodes)};
     chain_damping.resize(axis.count);
+    SteadyLinearOptions uniform = s.steady;
+    uniform.panel_mach.clear();  // a reference cone's panels share one inclination: one Mach number
     for (std::size_t j = 0; j < axis.count; ++j)
-      chain_damping[j] = ReferenceConeDamping(me, axis.Node(j), s.steady, s.unsteady, o.reference_axial_panels,
-                                              o.reference_circumferential_panels);
+      chain_damping[j] = ReferenceConeDamping(panel_mach.empty() ? me : local_mach(axis.Node(j)), axis.Node(j), uniform,
+                                              s.unsteady, o.reference_axial_panels, o.reference_circumferential_panels);
   }
 
   DiagonalCorrection& dc = s.steady.correction;
@@ -176,7 +201,7 @@ UnifiedSetup PrepareUnified(const Panels& p, double mach, double ref_length, con
     if (c.half_angle == 0) continue;
     const double sg = c.half_angle, t = std::tan(sg), cs = std::cos(sg);
     const ConeTableEntry e = table.Lookup(mach, sg);
-    const ChainCone lin = LinearChainCone(me, sg, s.steady);
+    const ChainCone lin = LinearChainCone(panel_mach.empty() ? me : local_mach(sg), sg, s.steady);
     const double dA = e.cp_alpha - lin.cp_alpha;
     dc.cp0[i] = e.cp - lin.cp;
     dc.incidence[i] = dA / cs;

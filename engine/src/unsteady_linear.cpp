@@ -36,8 +36,12 @@ UnsteadyLinearModel::UnsteadyLinearModel(const SteadyLinearModel& steady, double
                      "would need the unsteady density term");
   const Panels& p = steady.panels();
   const double mach = steady.mach();
-  influence_ = AssembleHarmonicInfluence(p, active_, mach, steady_options_.boundary_condition, k / ref_length,
-                                         options.kernel, steady_options_.dod, options.time_mach);
+  double dod_mach = mach;
+  for (std::size_t i = 0; i < steady_options_.panel_mach.size(); ++i)
+    if (active_[i]) dod_mach = std::min(dod_mach, steady_options_.panel_mach[i]);
+  influence_ = AssembleHarmonicInfluence(p, active_, dod_mach, steady_options_.boundary_condition, k / ref_length,
+                                         options.kernel, steady_options_.dod, options.time_mach,
+                                         steady_options_.panel_mach);
   solver_.Factor(influence_.normalwash);
   influence_.normalwash.values = {};  // factored: only the pattern is needed from here on
   influence_.normalwash.values.shrink_to_fit();
@@ -45,12 +49,14 @@ UnsteadyLinearModel::UnsteadyLinearModel(const SteadyLinearModel& steady, double
   stats_.triangles = influence_.triangles;
   stats_.blocks = solver_.statistics();
 
-  const double lambda = HarmonicRatesOf(mach, k / ref_length, options.time_mach).lambda;
+  double lambda = 0;
+  for (std::size_t i = 0; i < p.count; ++i)
+    if (active_[i]) lambda = std::max(lambda, HarmonicRatesOf(steady.PanelMach(i), k / ref_length, options.time_mach).lambda);
   w_.assign(p.count, Eigen::Vector3d::Zero());
   inverse_frames_.assign(p.count, Eigen::Matrix3d::Zero());
   for (std::size_t i = 0; i < p.count; ++i) {
     if (!active_[i]) continue;
-    w_[i] = TangencyVector(steady_options_.boundary_condition, p.Normal(i), mach);
+    w_[i] = TangencyVector(steady_options_.boundary_condition, p.Normal(i), steady.PanelMach(i));
     Eigen::Matrix3d a;
     a.row(0) = w_[i].transpose();
     a.row(1) << p.tangent1[0][i], p.tangent1[1][i], p.tangent1[2][i];
@@ -133,7 +139,7 @@ UnsteadySurfaceFlow UnsteadyLinearModel::Pressure(const SteadySurfaceFlow& mean,
   std::vector<Eigen::Vector3cd> grad;
   Velocity(motion, mean.alpha, mean.beta, phi, grad);
   const Eigen::Vector3d V = FreeStreamDirection(mean.alpha, mean.beta);
-  const double mach = steady_->mach(), gamma = steady_options_.gamma;
+  const double gamma = steady_options_.gamma;
   const auto rule = steady_options_.pressure;
   const Complex time_factor(0, k_ / ref_length_);
   const DiagonalCorrection& corr = steady_options_.correction;
@@ -148,7 +154,7 @@ UnsteadySurfaceFlow UnsteadyLinearModel::Pressure(const SteadySurfaceFlow& mean,
     // free-stream potential V̂·X changes there by ik ĥ·V̂).
     const Eigen::Vector3cd v1 = grad[i] - dh.cast<Complex>() - Complex(0, k_) * m.h_hat[i].cast<Complex>();
     const kernels::PressureGradient g =
-        kernels::PressureCoefficientGradient(rule, v0.x(), v0.y(), v0.z(), mach, gamma);
+        kernels::PressureCoefficientGradient(rule, v0.x(), v0.y(), v0.z(), steady_->PanelMach(i), gamma);
     const double dt = g.d_t;
     out.cp[i] = g.d_u * v1.x() + g.d_v * v1.y() + g.d_w * v1.z() +
                 dt * (time_factor * phi[i] + Complex(0, k_) * m.h_hat[i].dot(V));
@@ -172,7 +178,7 @@ PressureFunctionals UnsteadyLinearModel::Functionals(const SteadySurfaceFlow& me
   const std::size_t n = p.count, m = weights.size();
   for (const auto& g : weights)
     if (g.size() != n) throw InputError("weights", fmt::format("{} weights for {} panels", g.size(), n));
-  const double mach = steady_->mach(), gamma = steady_options_.gamma;
+  const double gamma = steady_options_.gamma;
   const auto rule = steady_options_.pressure;
   PressureFunctionals out;
   out.k_ = k_;
@@ -202,7 +208,7 @@ PressureFunctionals UnsteadyLinearModel::Functionals(const SteadySurfaceFlow& me
       }
     }
     const Eigen::Vector3d& v0 = mean.perturbation[i];
-    const kernels::PressureGradient g = kernels::PressureCoefficientGradient(rule, v0.x(), v0.y(), v0.z(), mach, gamma);
+    const kernels::PressureGradient g = kernels::PressureCoefficientGradient(rule, v0.x(), v0.y(), v0.z(), steady_->PanelMach(i), gamma);
     const double dt = g.d_t;
     const Eigen::Vector3d a{g.d_u, g.d_v, g.d_w};
     const Eigen::Vector3d pv = inverse_frames_[i].transpose() * a;

@@ -20,7 +20,7 @@ void SourcePanelSet::Add(const SupersonicPanelFrame& f, const Point3& a, const P
   a_.push_back(a);
   b_.push_back(b);
   c_.push_back(c);
-  const Point3 g1 = vec::G(f.e1, B_), g2 = vec::G(f.e2, B_);
+  const Point3 g1 = vec::G(f.e1, f.B), g2 = vec::G(f.e2, f.B);  // each frame's own B
   ax_.push_back(a.x), ay_.push_back(a.y), az_.push_back(a.z);
   bx_.push_back(b.x), by_.push_back(b.y), bz_.push_back(b.z);
   cx_.push_back(c.x), cy_.push_back(c.y), cz_.push_back(c.z);
@@ -28,7 +28,7 @@ void SourcePanelSet::Add(const SupersonicPanelFrame& f, const Point3& a, const P
   g2x_.push_back(g2.x), g2y_.push_back(g2.y), g2z_.push_back(g2.z);
   nx_.push_back(f.n.x), ny_.push_back(f.n.y), nz_.push_back(f.n.z);
   J_.push_back(f.J);
-  hs_.push_back(f.status == PanelInclination::kSubinclined ? B_ / std::sqrt(f.q) : 0.0);
+  hs_.push_back(f.status == PanelInclination::kSubinclined ? f.B / std::sqrt(f.q) : 0.0);
 }
 
 namespace {

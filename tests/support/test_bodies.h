@@ -14,6 +14,14 @@ inline engine::BodySpec OgiveCylinder(double nose_length, double diameter, doubl
   return s;
 }
 
+// The benchmarks' 4,032-panel tangent-ogive-cylinder (nose 3, diameter 1, cylinder 7; 63 x 32).
+inline engine::BodySpec BenchmarkOgiveCylinder() {
+  engine::BodySpec s = OgiveCylinder(3.0, 1.0, 7.0);
+  s.axial_panels = 63;
+  s.circumferential_panels = 32;
+  return s;
+}
+
 // A sharp cone of unit length, paneled axial x circumferential (half: y >= 0, mirrored).
 inline engine::BodySpec Cone(double half_angle_deg, int axial, int circumferential, bool half = false) {
   engine::BodySpec s;

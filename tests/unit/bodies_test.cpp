@@ -93,10 +93,9 @@ TEST(Bodies, OgiveCylinderConvergesAtSecondOrder) {
 }
 
 TEST(Bodies, BentNoseConvergesAtSecondOrder) {
-  // CKEM: nose 7 in, diameter 1.75 in, total 40.25 in, nose bent 2 deg at the junction. The exact
-  // surface: the rigidly rotated ogive, the cylinder, and the ruled strip joining the rotated and
-  // the fixed junction circles where the turned one lies ahead. Volume: the strip's upper and lower wedges cancel exactly (the
-  // gap is antisymmetric in z), so it equals the straight body's.
+  // CKEM: nose 7 in, diameter 1.75 in, total 40.25 in, nose bent 2 deg at the junction by the
+  // shear z' = z + (x_h - x) tan d. The exact surface: the sheared ogive P(x, phi) =
+  // (x, r sin phi, r cos phi + (x_h - x) t) and the cylinder; a shear keeps the volume.
   BodySpec s;
   s.kind = "bent-nose";
   s.nose_length = 7;
@@ -105,26 +104,24 @@ TEST(Bodies, BentNoseConvergesAtSecondOrder) {
   s.nose_deflection_deg = 2;
   s.axial_panels = 16;
   s.circumferential_panels = 16;
-  const double R = 0.875, d = 2 * kDeg;
-  // Strip: P(phi, u) = P0 + u (P1 - P0), P0 = (0, R cos, R sin), P1 - P0 = (R sin phi sin d, 0,
-  // R sin phi (cos d - 1)) relative to the hinge.
-  auto strip_density = [&](double phi, double u) {
-    const Eigen::Vector3d dphi0(0, -R * std::sin(phi), R * std::cos(phi));
-    const Eigen::Vector3d g(R * std::sin(phi) * std::sin(d), 0, R * std::sin(phi) * (std::cos(d) - 1));
-    const Eigen::Vector3d dg(R * std::cos(phi) * std::sin(d), 0, R * std::cos(phi) * (std::cos(d) - 1));
-    return (dphi0 + u * dg).cross(g).norm();
+  const double R = 0.875, t = std::tan(2 * kDeg), Ln = 7, rho = (R * R + Ln * Ln) / (2 * R);
+  auto r = [=](double x) { return std::sqrt(rho * rho - (Ln - x) * (Ln - x)) + R - rho; };
+  auto dr = [=](double x) { return (Ln - x) / std::sqrt(rho * rho - (Ln - x) * (Ln - x)); };
+  auto density = [&](double x, double phi) {
+    const Eigen::Vector3d px(1, dr(x) * std::sin(phi), dr(x) * std::cos(phi) - t);
+    const Eigen::Vector3d pphi(0, r(x) * std::cos(phi), -r(x) * std::sin(phi));
+    return px.cross(pphi).norm();
   };
-  // The strip exists only on the lower side, where the turned circle lies ahead of the hinge; on
-  // the upper side the afterbody starts at the turned circle (x - x_h = R sin(phi) sin d), so the
-  // cylinder loses 2 R^2 sin d there (the turned circle lies R(1 - cos d) sin^2(phi) inside the
-  // cylinder: a step of at most 5e-4 in that the first afterbody panels bridge).
-  const double strip = Integrate([&](double phi) { return Integrate([&](double u) { return strip_density(phi, u); }, 0, 1, 4); },
-                                 M_PI, 2 * M_PI, 64);
+  // sqrt(x) behaviour at the tip: integrate in u = sqrt(x).
+  const double nose = Integrate([&](double u) { return Integrate([&](double phi) { return 2 * u * density(u * u, phi); },
+                                                                0, 2 * M_PI, 64); },
+                                0, std::sqrt(Ln), 400);
   const Exact straight = OgiveCylinder(7, 1.75, 33.25);
-  ExpectSecondOrder(s, {straight.area + strip - 2 * R * R * std::sin(d), straight.volume}, "bent-nose");
+  const double straight_nose = Revolution(r, dr, 0, Ln).area;
+  ExpectSecondOrder(s, {straight.area - straight_nose + nose, straight.volume}, "bent-nose");
   // The nose tip moves up: nose-up positive deflection.
   const SurfaceMesh m = MakeBody(s);
-  EXPECT_NEAR(m.vertices[0].z(), 7 * std::sin(d), 1e-12);
+  EXPECT_NEAR(m.vertices[0].z(), 7 * t, 1e-12);
 }
 
 TEST(Bodies, FrustumAndBluntedCone) {

@@ -189,7 +189,8 @@ TEST(Job, UnifiedModelKeys) {
   EXPECT_EQ(j.method.min_cone_angle_deg, 1.0);
   EXPECT_EQ(ParseJobText(head + "equivalent_mach = \"surface\"\n", "job.toml").method.equivalent_mach, "surface");
   const Job d = ParseJobText(head, "job.toml");
-  EXPECT_EQ(d.method.equivalent_mach, "shock");
+  EXPECT_EQ(d.method.equivalent_mach, "local");
+  EXPECT_EQ(ParseJobText(head + "equivalent_mach = \"shock\"\n", "job.toml").method.equivalent_mach, "shock");
   EXPECT_EQ(d.method.k_mapping, "equivalent");
   EXPECT_TRUE(d.method.rotationality);
   EXPECT_NE(ErrorOf(head + "equivalent_mach = 0.9\n").find("job.toml:7"), std::string::npos);

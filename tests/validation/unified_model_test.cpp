@@ -100,19 +100,74 @@ TEST(UnifiedModel, ConeDampingFollowsBrongFromDetachmentToMach20) {
   }
 }
 
-// The correction switched off leaves the plain linear chain at M_e, panel for panel.
-TEST(UnifiedModel, WithoutTheCorrectionItIsTheLinearModelAtTheEquivalentMach) {
+// The correction switched off leaves the plain linear chain at the equivalent Mach numbers, panel
+// for panel: one M_e for the body (the "shock" rule), or each panel's own (the "local" rule).
+TEST(UnifiedModel, WithoutTheCorrectionItIsTheLinearChain) {
   const Panels p = MakePanels(MakeBody(testing_support::OgiveCylinder(3.0, 1.0, 4.0)));
   UnifiedOptions off;
   off.correction = false;
+  off.local = false;
   const UnifiedSetup s = PrepareUnified(p, 6.0, 7.0, {}, {}, off, false);
   EXPECT_EQ(s.corrected_panels, 0u);
+  EXPECT_TRUE(s.steady.panel_mach.empty());
   const SteadyLinearModel a(p, s.equivalent.mach, s.steady), b(p, s.equivalent.mach);
   const SteadySurfaceFlow fa = a.Solve(2 * kDeg, 0), fb = b.Solve(2 * kDeg, 0);
   for (std::size_t i = 0; i < p.count; ++i) {
     const double vac = -2 / (1.4 * 36);  // the M∞ vacuum bound the unified model keeps
     EXPECT_NEAR(fa.cp[i], std::max(fb.cp[i], vac), 1e-14);
   }
+  off.local = true;
+  const UnifiedSetup l = PrepareUnified(p, 6.0, 7.0, {}, {}, off, false);
+  SteadyLinearOptions chain;
+  chain.panel_mach = l.steady.panel_mach;
+  const SteadyLinearModel c(p, l.equivalent.mach, l.steady), d(p, l.equivalent.mach, chain);
+  const SteadySurfaceFlow fc = c.Solve(2 * kDeg, 0), fd = d.Solve(2 * kDeg, 0);
+  for (std::size_t i = 0; i < p.count; ++i) EXPECT_NEAR(fc.cp[i], std::max(fd.cp[i], -2 / (1.4 * 36)), 1e-14);
+}
+
+// Per-panel Mach numbers all equal to M are the uniform model, steady and harmonic, to rounding.
+TEST(UnifiedModel, UniformPanelMachNumbersAreTheUniformModel) {
+  BodySpec s = testing_support::OgiveCylinder(3.0, 1.0, 3.0);
+  s.axial_panels = 16;
+  s.circumferential_panels = 12;
+  const Panels p = MakePanels(MakeBody(s));
+  SteadyLinearOptions o;
+  o.panel_mach.assign(p.count, 2.5);
+  const SteadyLinearModel a(p, 2.5, o), b(p, 2.5);
+  const SteadySurfaceFlow fa = a.Solve(3 * kDeg, 0), fb = b.Solve(3 * kDeg, 0);
+  UnsteadyLinearModel ua(a, 0.7, 6.0), ub(b, 0.7, 6.0);
+  const MotionField pitch = PitchMotion(p, 2.0, 6.0);
+  const UnsteadySurfaceFlow ca = ua.Pressure(fa, ua.AddMotion(pitch)), cb = ub.Pressure(fb, ub.AddMotion(pitch));
+  for (std::size_t i = 0; i < p.count; ++i) {
+    EXPECT_NEAR(fa.cp[i], fb.cp[i], 1e-13);
+    EXPECT_NEAR(std::abs(ca.cp[i] - cb.cp[i]), 0.0, 1e-12);
+  }
+}
+
+// The local equivalent Mach numbers tend to M∞ on panels parallel to the stream, so where the
+// linear model applies the unified one follows it on a body with an afterbody: ogive-cylinder
+// (3 + 6 D) at M 2.9, just below its 18.9 deg tip's superinclination, 144 x 32 panels. Measured
+// CN_α 3.233 against the linear 3.280 (-1.4 %); one M_e for the body (2.06, the "shock" rule)
+// gives 2.562 (-22 %): the afterbody's lift develops over a length that scales with β. Guards:
+// 4 % and a deficit above 15 %.
+TEST(UnifiedModel, LocalEquivalentMachFollowsTheLinearModelOnAfterbodies) {
+  BodySpec s = testing_support::OgiveCylinder(3.0, 1.0, 6.0);
+  s.axial_panels = 144;
+  s.circumferential_panels = 32;
+  s.half_body = true;
+  const Panels p = MakePanels(MakeBody(s));
+  const LoadReference ref{std::numbers::pi / 4, 1.0, Eigen::Vector3d::Zero()};
+  const std::vector<bool> include = ForebodyComponents(p, false);
+  const double M = 2.9;
+  auto cn_alpha = [&](const UnifiedOptions& o) {
+    const UnifiedSetup u = PrepareUnified(p, M, 1.0, {}, {}, o, false);
+    return IntegrateLoads(p, SteadyLinearModel(p, u.equivalent.mach, u.steady).Solve(0, 0).cp_alpha, ref, include).CN;
+  };
+  const double linear = IntegrateLoads(p, SteadyLinearModel(p, M).Solve(0, 0).cp_alpha, ref, include).CN;
+  UnifiedOptions body;
+  body.local = false;
+  EXPECT_NEAR(cn_alpha({}) / linear, 1.0, 0.04);
+  EXPECT_LT(cn_alpha(body) / linear, 0.85);
 }
 
 // The chain's closed-form cone: with the classical BC and linear pressure it is cone_linear.h.
@@ -217,7 +272,7 @@ TEST(UnifiedModel, DetachedLocalConesAreClampedAndFlagged) {
 // anchored to the exact cone.
 TEST(UnifiedModel, PhysicalTimeTermsOption) {
   const Panels p = MakePanels(MakeBody(testing_support::Cone(20, 24, 32, true)));
-  UnifiedOptions plain, plain_physical, physical;
+  UnifiedOptions plain, plain_physical, physical;  // (a cone: the local and the body rule agree)
   plain.correction = plain_physical.correction = false;
   plain_physical.physical_time_terms = physical.physical_time_terms = true;
   const double exact = Exact(20, 20).dynamic.CnqPlusCnalphadot();

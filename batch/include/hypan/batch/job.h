@@ -58,7 +58,7 @@ struct MethodSpec {
   // apex cone's shock angle; "surface": the Mach number on that cone; or a number), the Mach
   // number of the harmonic time terms ("equivalent": M_e; "physical": M∞), the rotationality
   // correction on or off, and the smallest local cone it corrects.
-  std::string equivalent_mach = "shock";
+  std::string equivalent_mach = "local";
   double equivalent_mach_value = 0;  // > 1 when equivalent_mach was a number
   std::string k_mapping = "equivalent";
   bool rotationality = true;

@@ -45,8 +45,12 @@ InfluencePattern BuildInfluencePattern(const Panels& panels, std::span<const cha
 // `active[j]` == 0 marks panels without singularities or control points (the base): their rows
 // hold a unit diagonal only, their columns nothing. Throws SuperinclinedError if an active
 // panel is not subinclined at this Mach number (the caller normally checks first).
+// `panel_mach` (optional): each source panel's own wave-operator Mach number (the unified model's
+// local equivalent Mach numbers); `mach` must then be their smallest, whose widest Mach cones give
+// the domain of dependence (a pair outside the source's own cone integrates to zero).
 InfluenceMatrices AssembleSteadyInfluence(const Panels& panels, std::span<const char> active, double mach,
-                                          LinearBoundaryCondition bc, DodMethod method = DodMethod::kEmbreeBvh);
+                                          LinearBoundaryCondition bc, DodMethod method = DodMethod::kEmbreeBvh,
+                                          std::span<const double> panel_mach = {});
 
 // The reference: every (point, panel) pair evaluated with the kernel, no domain of dependence.
 // Dense, for tests on small meshes.

@@ -49,6 +49,10 @@ struct SteadyLinearOptions {
   // changes nothing upstream; its pressure is a loads option (docs/steady-linear.md).
   std::vector<std::string> passive_components{"base"};
   DiagonalCorrection correction;
+  // The wave operator's Mach number per panel, as a source and in its pressure rule (the unified
+  // model's local equivalent Mach numbers, docs/unified-model.md); empty: the model's Mach number
+  // everywhere. The domain of dependence then follows the smallest (the widest Mach cones).
+  std::vector<double> panel_mach;
 };
 
 // One flow condition on the surface. Passive panels hold Cp = 0 and zero derivatives.
@@ -82,6 +86,8 @@ class SteadyLinearModel {
   SteadySurfaceFlow Solve(double alpha, double beta) const;
 
   double mach() const { return mach_; }
+  // The Mach number of panel i's wave operator and pressure rule (SteadyLinearOptions::panel_mach).
+  double PanelMach(std::size_t i) const { return options_.panel_mach.empty() ? mach_ : options_.panel_mach[i]; }
   const Panels& panels() const { return *panels_; }
   const SteadyLinearOptions& options() const { return options_; }
   const std::vector<char>& active() const { return active_; }

@@ -27,6 +27,10 @@
 namespace hypan::engine {
 
 struct UnifiedOptions {
+  // Local equivalent Mach numbers (equivalent_mach = "local"): each panel's wave operator and
+  // pressure rule at 1/sin θ_s(M∞, δ_j) of its own local cone (δ_j = asin|n_x,j|), which tends to
+  // M∞ on panels parallel to the stream; false: one M_e for the body from `rule`.
+  bool local = true;
   EquivalentMachRule rule = EquivalentMachRule::kShockAngle;
   double equivalent_mach = 0;     // > 1: this M_e instead of the rule
   // M∞ in the harmonic time terms (k_mapping = "physical") instead of M_e throughout (the default:

@@ -1,0 +1,111 @@
+// The unified model's overhead over the linear one, side by side on the 4,032-panel tangent-ogive-
+// cylinder of the steady benchmark at M 3 (where both apply): one steady case end to end (the
+// unified one includes PrepareUnified: the Euler cone table at M∞ and the chain's cones), the
+// preparation alone without and with the rate term (reference cones), and one harmonic (M, k)
+// case with pitch and plunge. And the CKEM body at M 6, where only the unified model applies.
+#include <benchmark/benchmark.h>
+
+#include "hypan/engine/bodies.h"
+#include "hypan/engine/loads.h"
+#include "hypan/engine/motion.h"
+#include "hypan/engine/panels.h"
+#include "hypan/engine/steady_linear.h"
+#include "hypan/engine/unified_model.h"
+#include "hypan/engine/unsteady_linear.h"
+#include "hypan/engine/unsteady_loads.h"
+#include "support/test_bodies.h"
+
+namespace {
+
+using namespace hypan::engine;
+
+Panels Ogive() { return MakePanels(MakeBody(hypan::testing_support::BenchmarkOgiveCylinder())); }
+
+// Arg: 0 linear, 1 unified.
+void BM_UnifiedSteadyCase(benchmark::State& state) {
+  const Panels p = Ogive();
+  const LoadReference ref{0.785, 10.0, Eigen::Vector3d::Zero()};
+  const auto include = ForebodyComponents(p, false);
+  for (auto _ : state) {
+    double mach = 3.0;
+    SteadyLinearOptions o;
+    if (state.range(0)) {
+      const UnifiedSetup u = PrepareUnified(p, 3.0, 10.0, {}, {}, {}, false);
+      mach = u.equivalent.mach;
+      o = u.steady;
+    }
+    const SteadyLinearModel model(p, mach, o);
+    const SteadySurfaceFlow f = model.Solve(0.035, 0.0);
+    benchmark::DoNotOptimize(IntegrateLoads(p, f.cp, ref, include));
+    benchmark::DoNotOptimize(IntegrateLoads(p, f.cp_alpha, ref, include));
+  }
+  state.counters["panels"] = static_cast<double>(p.count);
+}
+BENCHMARK(BM_UnifiedSteadyCase)->ArgName("unified")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()->UseRealTime();
+
+// Arg: with the rate term.
+void BM_UnifiedPrepare(benchmark::State& state) {
+  const Panels p = Ogive();
+  for (auto _ : state) benchmark::DoNotOptimize(PrepareUnified(p, 3.0, 10.0, {}, {}, {}, state.range(0) != 0));
+}
+BENCHMARK(BM_UnifiedPrepare)->ArgName("rates")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()->UseRealTime();
+
+// Arg: 0 linear, 1 unified. Steady model, harmonic model at k = 0.5, pitch and plunge loads.
+void BM_UnifiedHarmonicCase(benchmark::State& state) {
+  const Panels p = Ogive();
+  const LoadReference ref{0.785, 10.0, Eigen::Vector3d::Zero()};
+  const auto include = ForebodyComponents(p, false);
+  const MotionField pitch = PitchMotion(p, 5.0, 10.0), plunge = PlungeMotion(p, 10.0);
+  for (auto _ : state) {
+    double mach = 3.0;
+    SteadyLinearOptions o;
+    UnsteadyLinearOptions uo;
+    if (state.range(0)) {
+      const UnifiedSetup u = PrepareUnified(p, 3.0, 10.0, {}, {}, {}, true);
+      mach = u.equivalent.mach;
+      o = u.steady;
+      uo = u.unsteady;
+    }
+    const SteadyLinearModel steady(p, mach, o);
+    const SteadySurfaceFlow f = steady.Solve(0, 0);
+    UnsteadyLinearModel model(steady, 0.5, 10.0, uo);
+    for (const MotionField* m : {&pitch, &plunge})
+      benchmark::DoNotOptimize(IntegrateComplexLoads(p, model.Pressure(f, model.AddMotion(*m)).cp, ref, include));
+  }
+}
+BENCHMARK(BM_UnifiedHarmonicCase)->ArgName("unified")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()->UseRealTime();
+
+// The CKEM body (jobs/ckem-bent-nose.toml: 5,806 half-body panels) at M 6, one steady case.
+void BM_UnifiedCkemCase(benchmark::State& state) {
+  BodySpec s = hypan::testing_support::OgiveCylinder(7.0, 1.75, 33.25);
+  s.kind = "bent-nose";
+  s.nose_deflection_deg = 2;
+  s.axial_panels = 120;
+  s.circumferential_panels = 48;
+  s.half_body = true;
+  const Panels p = MakePanels(MakeBody(s));
+  const LoadReference ref{2.405, 40.25, Eigen::Vector3d::Zero()};
+  const auto include = ForebodyComponents(p, false);
+  for (auto _ : state) {
+    const UnifiedSetup u = PrepareUnified(p, 6.0, 40.25, {}, {}, {}, false);
+    const SteadyLinearModel model(p, u.equivalent.mach, u.steady);
+    const SteadySurfaceFlow f = model.Solve(0.0, 0.0);
+    benchmark::DoNotOptimize(IntegrateLoads(p, f.cp, ref, include));
+  }
+  state.counters["panels"] = static_cast<double>(p.count);
+}
+BENCHMARK(BM_UnifiedCkemCase)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime()->Iterations(3);
+
+}  // namespace
+
+namespace {
+// One reference cone of the rate term (24 x 32 half body at M_e 2.1, 12 deg).
+void BM_UnifiedReferenceCone(benchmark::State& state) {
+  for (auto _ : state)
+    benchmark::DoNotOptimize(ReferenceConeDamping(2.1, 12 * 3.14159265358979 / 180, {}, {}, 24, 32));
+}
+BENCHMARK(BM_UnifiedReferenceCone)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+}  // namespace
