@@ -147,7 +147,7 @@ UnsteadySurfaceFlow UnsteadyLinearModel::Pressure(const SteadySurfaceFlow& mean,
   const std::size_t n = steady_->panels().count;
   out.cp.assign(n, Complex{});
   for (std::size_t i = 0; i < n; ++i) {
-    if (!active_[i]) continue;
+    if (!active_[i] || MeanAtVacuum(mean, i)) continue;
     const Eigen::Vector3d& v0 = mean.perturbation[i];
     const Eigen::Vector3d dh = V.x() * m.dh[0][i] + V.y() * m.dh[1][i] + V.z() * m.dh[2][i];
     // Velocity relative to the moving element, and the time term at the moving point (the
@@ -159,10 +159,6 @@ UnsteadySurfaceFlow UnsteadyLinearModel::Pressure(const SteadySurfaceFlow& mean,
     out.cp[i] = g.d_u * v1.x() + g.d_v * v1.y() + g.d_w * v1.z() +
                 dt * (time_factor * phi[i] + Complex(0, k_) * m.h_hat[i].dot(V));
     if (!corr.empty()) {
-      if (MeanAtVacuum(mean, i)) {
-        out.cp[i] = 0;
-        continue;
-      }
       const Eigen::Vector3d nrm = steady_->panels().Normal(i);
       const double nd = nrm.dot(dh);
       out.cp[i] += corr.incidence[i] * (Complex(0, k_ * nrm.dot(m.h_hat[i])) + nd);
@@ -198,9 +194,8 @@ PressureFunctionals UnsteadyLinearModel::Functionals(const SteadySurfaceFlow& me
     out.cr_.assign(m, std::vector<Complex>(n));
   }
   for (std::size_t i = 0; i < n; ++i) {
-    if (!active_[i]) continue;
+    if (!active_[i] || MeanAtVacuum(mean, i)) continue;  // no first-order pressure (Pressure)
     if (!corr.empty()) {
-      if (MeanAtVacuum(mean, i)) continue;  // no first-order pressure there (Pressure)
       out.n_[i] = p.Normal(i);
       for (std::size_t f = 0; f < m; ++f) {
         out.ci_[f][i] = weights[f][i] * corr.incidence[i];

@@ -1,9 +1,10 @@
 #pragma once
 // The unified hypersonic/supersonic model (paper Sections IV-V): the linear panel method solved
-// at the equivalent Mach number M_e on the physical body, plus the local pulsating-cone
+// at equivalent Mach numbers on the physical body — by default each panel's own, M_j =
+// 1/sin θ_s(M∞, δ_j) of its local cone (UnifiedOptions::local) — plus the local pulsating-cone
 // rotationality correction on each compression panel's own pressure (the diagonal of the
 // aerodynamic influence matrix), computed from the exact Euler cone at M∞ minus the same linear
-// chain's cone at M_e. Formulation, decisions and options: docs/unified-model.md.
+// chain's cone at M_e = M_j(σ). Formulation, decisions and options: docs/unified-model.md.
 //
 // Per panel i with inclination σ_i = asin(-n_i·x̂) to the body axis above min_half_angle (the local
 // cone), its axial distance x̄_i = r_i / tan σ_i from that cone's apex (r_i: the centroid's distance
@@ -33,9 +34,9 @@ struct UnifiedOptions {
   bool local = true;
   EquivalentMachRule rule = EquivalentMachRule::kShockAngle;
   double equivalent_mach = 0;     // > 1: this M_e instead of the rule
-  // M∞ in the harmonic time terms (k_mapping = "physical") instead of M_e throughout (the default:
-  // the chain's damping then stays within 40 % of Euler on cones; with M∞ it grows like M∞²/β_e²
-  // and changes sign, docs/unified-model.md).
+  // M∞ in the harmonic time terms (k_mapping = "physical") instead of the panels' M_e (the
+  // default: the chain's damping then stays within 40 % of Euler on cones; with M∞ it grows like
+  // M∞²/β_e² and changes sign, docs/unified-model.md).
   bool physical_time_terms = false;
   bool correction = true;           // the rotationality correction (false: the plain M_e chain)
   double min_half_angle = 0.5 * 3.14159265358979323846 / 180;  // local cones below: no correction
@@ -56,8 +57,8 @@ struct LocalCone {
 // with (the chain at M_e with its diagonal correction) and what the case should report.
 struct UnifiedSetup {
   double mach = 0;  // M∞
-  EquivalentMach equivalent;
-  double margin = 0;  // smallest 1 - β_e tan δ over the active forward-facing panels
+  EquivalentMach equivalent;  // .mach: the body's M_e, or the smallest panel M_j (local)
+  double margin = 0;  // smallest 1 - β_j tan|δ_j| over the active panels
   SteadyLinearOptions steady;
   UnsteadyLinearOptions unsteady;
   std::vector<LocalCone> cones;
@@ -66,10 +67,12 @@ struct UnifiedSetup {
   std::string warning;  // clamped local cones, for the case's message; empty if none
 };
 
-// Chooses M_e from the body's steepest active panel (clamped to the table's attached range if it
-// detaches at M∞) and computes the correction. `with_rates`: also the rate term (harmonic jobs),
-// which solves `rate_nodes` reference cones at M_e. Throws InputError for bad options,
-// DetachedShockError for a face normal to the stream, NumericalError if a cone solve fails.
+// Chooses the equivalent Mach numbers (per panel, or from the body's steepest active panel; cones
+// beyond the table's attached range at M∞ are clamped to it) and computes the correction.
+// `with_rates`: also the rate term (harmonic jobs), which solves `rate_nodes` reference cones.
+// Throws InputError for bad options, DetachedShockError (the "shock"/"surface" rules) for a face
+// normal to the stream, NumericalError if a cone solve fails. A panel still superinclined at its
+// Mach number (a face normal to the stream) is refused by the linear model built from `steady`.
 UnifiedSetup PrepareUnified(const Panels& panels, double mach, double ref_length, const SteadyLinearOptions& base,
                             const UnsteadyLinearOptions& unsteady_base, const UnifiedOptions& options,
                             bool with_rates);
