@@ -206,11 +206,10 @@ SurfaceMesh MakeBody(const BodySpec& s) {
   // it is, so nose and afterbody meet in a slope kink of d without a gap, a step or a fold. (A
   // rigid rotation about (x_h, 0, 0) moves the nose's last ring aft of the station above the axis
   // and ahead of it below, which needs a strip below and folds the surface above; the two differ
-  // in shape by O(d^2): 6e-4 at 2 deg.) The duplicated hinge ring then coincides and is welded.
+  // in shape by O(d^2): 6e-4 at 2 deg.) The hinge ring, shared by nose and afterbody, does not move.
   const double xh = s.hinge_x >= 0 ? s.hinge_x : s.nose_length;
   Require(xh > 0 && xh < BodyLength(s), "hinge_x", "hinge_x must lie strictly inside the body");
   const std::size_t hinge_segment = SplitProfileAt(profile, xh);
-  profile[hinge_segment].own_start_ring = true;
   std::vector<std::size_t> first_vertex;
   SurfaceMesh mesh = RevolveProfile(profile, s.axial_panels, s.circumferential_panels, s.closed_base,
                                     &first_vertex, s.half_body);
@@ -219,8 +218,6 @@ SurfaceMesh MakeBody(const BodySpec& s) {
     Eigen::Vector3d& v = mesh.vertices[i];
     v.z() += (xh - v.x()) * slope;
   }
-  const double tol = 1e-12 * BodyLength(s);
-  WeldVertices(mesh, tol);
   mesh.mirror_y = s.half_body;
   return mesh;
 }

@@ -18,6 +18,21 @@ ConicalPotentialDerivatives ConicalPotentialsOnCone(double beta, double t) {
   return {-ach, root / t, 2.0 * root / t, -root / (t * t) - beta * beta * ach};
 }
 
+ConicalStrengths ConicalStrengthsOnCone(LinearBoundaryCondition bc, double beta, double t,
+                                        const ConicalPotentialDerivatives& d) {
+  // The BC's normal-velocity combination of the potential's (r, x) derivatives equals U t (zero
+  // incidence) and U alpha (incidence).
+  switch (bc) {
+    case LinearBoundaryCondition::kRadialVelocity:  // v_r = U t
+      return {t / d.source_r, 1 / d.doublet_r};
+    case LinearBoundaryCondition::kExactTangency:  // v_r - t u = U t
+      return {t / (d.source_r - t * d.source_x), 1 / (d.doublet_r - t * d.doublet_x)};
+    case LinearBoundaryCondition::kMassFlux:  // v_r + beta^2 t u = U t
+      return {t / (d.source_r + beta * beta * t * d.source_x), 1 / (d.doublet_r + beta * beta * t * d.doublet_x)};
+  }
+  return {};
+}
+
 LinearCone SolveLinearCone(double mach, double sigma, double h, LinearBoundaryCondition bc,
                            LinearPressureRule rule) {
   if (!std::isfinite(mach) || mach <= 1.0)
@@ -34,29 +49,13 @@ LinearCone SolveLinearCone(double mach, double sigma, double h, LinearBoundaryCo
                     sigma * 180 / std::numbers::pi, mach, bt, SuperinclinedMach(sigma)),
         SuperinclinedMach(sigma));
 
-  // Zero incidence: phi = a phi_s with the BC fixing a. Incidence: phi1 = B cos(theta) G with the
-  // BC's normal-velocity combination of (G_r, G_x) times B equal to U alpha.
   const ConicalPotentialDerivatives d = ConicalPotentialsOnCone(beta, t);
-  double a = 0, b_denominator = 0;
-  switch (bc) {
-    case LinearBoundaryCondition::kRadialVelocity:  // v_r = U t
-      a = t / d.source_r;
-      b_denominator = d.doublet_r;
-      break;
-    case LinearBoundaryCondition::kExactTangency:  // v_r - t u = U t
-      a = t / (d.source_r - t * d.source_x);
-      b_denominator = d.doublet_r - t * d.doublet_x;
-      break;
-    case LinearBoundaryCondition::kMassFlux:  // v_r + beta^2 t u = U t
-      a = t / (d.source_r + beta * beta * t * d.source_x);
-      b_denominator = d.doublet_r + beta * beta * t * d.doublet_x;
-      break;
-  }
+  const ConicalStrengths k = ConicalStrengthsOnCone(bc, beta, t, d);
   LinearCone c;
-  const double u = a * d.source_x, v = a * d.source_r;  // per unit U
+  const double u = k.source * d.source_x, v = k.source * d.source_r;  // per unit U
   c.cp = -2.0 * u;
   if (rule == LinearPressureRule::kSlenderBody) c.cp -= v * v;
-  c.cp_alpha = -2.0 * d.doublet_x / b_denominator;
+  c.cp_alpha = -2.0 * k.doublet * d.doublet_x;
   c.statics = ConeStaticDerivatives(c.cp_alpha, sigma, h);
   return c;
 }

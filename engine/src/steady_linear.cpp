@@ -57,12 +57,12 @@ SteadyLinearModel::SteadyLinearModel(const Panels& panels, double mach, const St
   // Superinclination: report the steepest active panel and where the geometry becomes admissible.
   if (!options.panel_mach.empty() && options.panel_mach.size() != n)
     throw InputError("panel_mach", fmt::format("{} Mach numbers for {} panels", options.panel_mach.size(), n));
-  double dod_mach = mach;  // the widest cone of the sources: the domain of dependence
+  dod_mach_ = mach;  // the widest cone of the sources: the domain of dependence
   for (std::size_t i = 0; i < options.panel_mach.size(); ++i)
     if (active_[i]) {
       if (!(options.panel_mach[i] > 1) || !std::isfinite(options.panel_mach[i]))
         throw InputError("panel_mach", fmt::format("panel {}: Mach number {} is not > 1", i, options.panel_mach[i]));
-      dod_mach = std::min(dod_mach, options.panel_mach[i]);
+      dod_mach_ = std::min(dod_mach_, options.panel_mach[i]);
     }
   std::size_t bad = 0, worst = n;
   for (std::size_t i = 0; i < n; ++i) {
@@ -88,7 +88,7 @@ SteadyLinearModel::SteadyLinearModel(const Panels& panels, double mach, const St
   }
 
   InfluenceMatrices m =
-      AssembleSteadyInfluence(p, active_, dod_mach, options.boundary_condition, options.dod, options.panel_mach);
+      AssembleSteadyInfluence(p, active_, dod_mach_, options.boundary_condition, options.dod, options.panel_mach);
   stats_.nonzeros = m.normalwash.Nonzeros();
   stats_.evaluations = m.evaluations;
   BlockTriangularSolver solver;

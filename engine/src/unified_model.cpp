@@ -27,7 +27,7 @@ double Degrees(double rad) { return rad / kDeg; }
 }  // namespace
 
 ChainCone LinearChainCone(double mach, double sigma, const SteadyLinearOptions& chain) {
-  // The classical potentials of cone_linear.h with the BC's constants; the velocities on the
+  // The classical potentials of cone_linear.h with the BC's strengths; the velocities on the
   // windward meridian (u along x, v along the outward radius, w = 0 there) go through the
   // solver's pressure rule. Per unit α the doublet adds (u_α, B G_r) and the free stream's
   // radial component -1 (it points into the windward surface).
@@ -37,23 +37,9 @@ ChainCone LinearChainCone(double mach, double sigma, const SteadyLinearOptions& 
     throw SuperinclinedError(fmt::format("linear chain cone: {:.4f} deg is superinclined at M = {}", Degrees(sigma), mach),
                              SuperinclinedMach(sigma));
   const ConicalPotentialDerivatives d = ConicalPotentialsOnCone(beta, t);
-  double a = 0, b = 0;
-  switch (chain.boundary_condition) {
-    case LinearBoundaryCondition::kRadialVelocity:
-      a = t / d.source_r;
-      b = 1 / d.doublet_r;
-      break;
-    case LinearBoundaryCondition::kExactTangency:
-      a = t / (d.source_r - t * d.source_x);
-      b = 1 / (d.doublet_r - t * d.doublet_x);
-      break;
-    case LinearBoundaryCondition::kMassFlux:
-      a = t / (d.source_r + beta * beta * t * d.source_x);
-      b = 1 / (d.doublet_r + beta * beta * t * d.doublet_x);
-      break;
-  }
-  const double u0 = a * d.source_x, v0 = a * d.source_r;
-  const double u_alpha = b * d.doublet_x, v_alpha = b * d.doublet_r - 1;
+  const ConicalStrengths k = ConicalStrengthsOnCone(chain.boundary_condition, beta, t, d);
+  const double u0 = k.source * d.source_x, v0 = k.source * d.source_r;
+  const double u_alpha = k.doublet * d.doublet_x, v_alpha = k.doublet * d.doublet_r - 1;
   const kernels::PressureGradient g = kernels::PressureCoefficientGradient(chain.pressure, u0, v0, 0, mach, chain.gamma);
   return {g.value.cp, g.d_u * u_alpha + g.d_v * v_alpha};
 }
@@ -118,15 +104,15 @@ UnifiedSetup PrepareUnified(const Panels& p, double mach, double ref_length, con
                                        : table.Lookup(mach, delta).shock_angle;
     return std::min(mach, 1 / std::sin(theta));
   };
+  std::vector<double> panel_mach;  // empty: one M_e for the body
   if (o.local && !(o.equivalent_mach > 1)) {
-    s.steady = base;
-    s.steady.panel_mach.assign(p.count, mach);
+    panel_mach.assign(p.count, mach);
     s.equivalent.mach = mach;
     s.equivalent.cone_half_angle = steepest;
     for (std::size_t i = 0; i < p.count; ++i) {
       if (!active[i]) continue;
-      s.steady.panel_mach[i] = local_mach(std::asin(std::min(1.0, std::abs(p.normal[0][i]))));
-      s.equivalent.mach = std::min(s.equivalent.mach, s.steady.panel_mach[i]);
+      panel_mach[i] = local_mach(std::asin(std::min(1.0, std::abs(p.normal[0][i]))));
+      s.equivalent.mach = std::min(s.equivalent.mach, panel_mach[i]);
     }
   } else if (o.equivalent_mach > 1) {
     s.equivalent.mach = o.equivalent_mach;
@@ -139,7 +125,6 @@ UnifiedSetup PrepareUnified(const Panels& p, double mach, double ref_length, con
     s.equivalent = ChooseEquivalentMach(mach, std::min(steepest, attached_max), base.gamma, o.rule);
   }
   const double me = s.equivalent.mach;
-  const std::vector<double> panel_mach = std::move(s.steady.panel_mach);
   auto mach_of = [&](std::size_t i) { return panel_mach.empty() ? me : panel_mach[i]; };
   s.margin = 1;
   for (std::size_t i = 0; i < p.count; ++i)
@@ -181,9 +166,8 @@ UnifiedSetup PrepareUnified(const Panels& p, double mach, double ref_length, con
   kernels::UniformAxis axis{lo, 0, 1};
   s.rates = with_rates;
   if (with_rates) {
-    const bool single = hi - lo < 0.05 * kDeg;
-    axis = single ? kernels::UniformAxis{lo, 0, 1}
-                  : kernels::UniformAxis{lo, (hi - lo) / (o.rate_nodes - 1), static_cast<std::size_t>(o.rate_nodes)};
+    if (hi - lo >= 0.05 * kDeg)
+      axis = {lo, (hi - lo) / (o.rate_nodes - 1), static_cast<std::size_t>(o.rate_nodes)};
     chain_damping.resize(axis.count);
     SteadyLinearOptions uniform = s.steady;
     uniform.panel_mach.clear();  // a reference cone's panels share one inclination: one Mach number

@@ -35,11 +35,7 @@ UnsteadyLinearModel::UnsteadyLinearModel(const SteadyLinearModel& steady, double
                      "the harmonic method supports exact tangency and radial velocity; the mass-flux form "
                      "would need the unsteady density term");
   const Panels& p = steady.panels();
-  const double mach = steady.mach();
-  double dod_mach = mach;
-  for (std::size_t i = 0; i < steady_options_.panel_mach.size(); ++i)
-    if (active_[i]) dod_mach = std::min(dod_mach, steady_options_.panel_mach[i]);
-  influence_ = AssembleHarmonicInfluence(p, active_, dod_mach, steady_options_.boundary_condition, k / ref_length,
+  influence_ = AssembleHarmonicInfluence(p, active_, steady.DomainMach(), steady_options_.boundary_condition, k / ref_length,
                                          options.kernel, steady_options_.dod, options.time_mach,
                                          steady_options_.panel_mach);
   solver_.Factor(influence_.normalwash);

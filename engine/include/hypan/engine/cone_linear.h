@@ -28,6 +28,14 @@ struct ConicalPotentialDerivatives {
 };
 ConicalPotentialDerivatives ConicalPotentialsOnCone(double beta, double tan_sigma);
 
+// The strengths the boundary condition gives the two potentials on the cone: phi = source
+// phi_s (zero incidence) and, per unit alpha, phi1 = doublet cos(theta) G.
+struct ConicalStrengths {
+  double source = 0, doublet = 0;
+};
+ConicalStrengths ConicalStrengthsOnCone(LinearBoundaryCondition bc, double beta, double tan_sigma,
+                                        const ConicalPotentialDerivatives& d);
+
 struct LinearCone {
   double cp = 0;        // zero-incidence surface Cp
   double cp_alpha = 0;  // windward dCp/d(alpha); the same for both pressure rules

@@ -88,6 +88,8 @@ class SteadyLinearModel {
   double mach() const { return mach_; }
   // The Mach number of panel i's wave operator and pressure rule (SteadyLinearOptions::panel_mach).
   double PanelMach(std::size_t i) const { return options_.panel_mach.empty() ? mach_ : options_.panel_mach[i]; }
+  // The smallest active PanelMach: its Mach cones, the widest, give the domain of dependence.
+  double DomainMach() const { return dod_mach_; }
   const Panels& panels() const { return *panels_; }
   const SteadyLinearOptions& options() const { return options_; }
   const std::vector<char>& active() const { return active_; }
@@ -99,7 +101,7 @@ class SteadyLinearModel {
 
  private:
   const Panels* panels_;
-  double mach_;
+  double mach_, dod_mach_ = 0;
   SteadyLinearOptions options_;
   std::vector<char> active_;
   std::array<Eigen::VectorXd, 4> sigma_;
