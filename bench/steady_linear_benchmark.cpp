@@ -1,6 +1,6 @@
 // The steady linear panel method: one case end to end (panel, assemble, factor, solve, loads)
 // on a tangent-ogive-cylinder at M 3 for 1k-16k panels (for the N-scaling exponent), and the cost
-// of one more alpha on an existing factorization.
+// of one more alpha on an existing factorization, and the planar-quad tie's cost.
 #include <benchmark/benchmark.h>
 
 #include "hypan/engine/bodies.h"
@@ -57,5 +57,19 @@ void BM_SteadyFurtherAlpha(benchmark::State& state) {
   state.counters["panels"] = static_cast<double>(p.count);
 }
 BENCHMARK(BM_SteadyFurtherAlpha)->Unit(benchmark::kMicrosecond);
+
+// The planar quads' shared strengths (engine/planar_quads.h) against a strength per triangle:
+// the tie's pairing and matrix copy, and its effect on the block sizes, side by side.
+void BM_SteadyPlanarQuads(benchmark::State& state) {
+  const Panels p = Ogive(63, 32);
+  SteadyLinearOptions o;
+  o.planar_quads = state.range(0) != 0;
+  for (auto _ : state) {
+    const SteadyLinearModel model(p, 3.0, o);
+    benchmark::DoNotOptimize(model.Solve(0.035, 0.0));
+  }
+  state.counters["panels"] = static_cast<double>(p.count);
+}
+BENCHMARK(BM_SteadyPlanarQuads)->ArgName("quads")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
 
 }  // namespace

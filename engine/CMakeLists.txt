@@ -17,6 +17,7 @@ add_library(hypan_engine STATIC
   src/block_solver.cpp
   src/loads.cpp
   src/influence_assembly.cpp
+  src/planar_quads.cpp
   src/steady_linear.cpp
   src/harmonic_assembly.cpp
   src/motion.cpp

@@ -196,9 +196,9 @@ def ckem(hypan, out, tmp, md):
         dl, dd = pct(c["CL"], cfd[0]), pct(c["CD"], cfd[2])
         dh = pct(c["Ch"], cfd[3]) if abs(cfd[3]) > 1e-4 else float("nan")
         devs.append((alpha, defl, dl, dd, dh))
-        md.append(f"| {alpha:g} | {alpha + defl:g} | {cfd[0]:.4f} | {paper[0]:.4f} | {c['CL']:.4f} ({dl:+.0f} %) | "
-                  f"{cfd[2]:.4f} | {paper[2]:.4f} | {c['CD']:.4f} ({dd:+.0f} %) | {cfd[3]:.2e} | {paper[3]:.2e} | "
-                  f"{c['Ch']:.2e}{'' if dh != dh else f' ({dh:+.0f} %)'} | {c['Cm']:.4f} |")
+        md.append(f"| {alpha:g} | {alpha + defl:g} | {cfd[0]:.4f} | {paper[0]:.4f} | {c['CL']:.4f} ({dl:+.1f} %) | "
+                  f"{cfd[2]:.4f} | {paper[2]:.4f} | {c['CD']:.4f} ({dd:+.1f} %) | {cfd[3]:.2e} | {paper[3]:.2e} | "
+                  f"{c['Ch']:.2e}{'' if dh != dh else f' ({dh:+.1f} %)'} | {c['Cm']:.4f} |")
     md.append("")
     fig, axes = plt.subplots(1, 5, figsize=(22, 4), sharey=True)
     for ax, (alpha, defl, figure) in zip(axes, TABLE1):
@@ -242,10 +242,20 @@ def main():
         md.append(f"| {sigma} deg cone, detachment to M 20 | CN_alpha vs exact | {w[0]:.2f} % | 3 % |")
         md.append(f"| {sigma} deg cone | CNq+CNad, Cmq+Cmad vs Brong | {w[1]:.2f} %, {w[2]:.2f} % | 10 % |")
     for alpha, defl, dl, dd, dh in devs:
-        md.append(f"| CKEM body {alpha:g}, nose {alpha + defl:g} | CL, CD, Ch vs CFL3D | {dl:+.0f} %, {dd:+.0f} %, "
-                  f"{'n/a (CFL3D ~ 0)' if dh != dh else f'{dh:+.0f} %'} | 7 % |")
+        md.append(f"| CKEM body {alpha:g}, nose {alpha + defl:g} | CL, CD, Ch vs CFL3D | {dl:+.1f} %, {dd:+.1f} %, "
+                  f"{'n/a (CFL3D ~ 0)' if dh != dh else f'{dh:+.1f} %'} | 7 % |")
     md += [""] + body
     (out / "unified.md").write_text("\n".join(md) + "\n")
+    # The guards: the targets where they are met (CKEM CD is reported, not guarded).
+    failed = [f"{s} deg cone CN_alpha {w[0]:.2f} %" for s, w in summary if w[0] > 3.0]
+    failed += [f"{s} deg cone damping {max(w[1], w[2]):.2f} %" for s, w in summary if max(w[1], w[2]) > 10.0]
+    for alpha, defl, dl, dd, dh in devs:
+        if abs(dl) > 7.0:
+            failed.append(f"CKEM ({alpha:g}, {alpha + defl:g}) CL {dl:+.1f} %")
+        if dh == dh and abs(dh) > 7.0:
+            failed.append(f"CKEM ({alpha:g}, {alpha + defl:g}) Ch {dh:+.1f} %")
+    if failed:
+        sys.exit(f"report in {out}; outside the targets: {'; '.join(failed)}")
     print(f"wrote {out / 'unified.md'}")
 
 

@@ -28,7 +28,7 @@ const std::map<std::string, std::vector<std::string>>& ValidKeys() {
       {"reference", {"area", "length", "moment_center"}},
       {"method",
        {"model", "pressure", "base_pressure", "harmonic_tolerance", "harmonic_max_level", "equivalent_mach",
-        "k_mapping", "rotationality", "min_cone_angle_deg"}},
+        "k_mapping", "rotationality", "min_cone_angle_deg", "compressibility_axis", "planar_quads"}},
       {"motion", {"pivot", "rigid", "modes", "rate_normalization"}},
       {"output", {"cp", "store_cp"}},
   };
@@ -504,9 +504,25 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
       }
     }
     choice("k_mapping", {"equivalent", "physical"}, job.method.k_mapping);
+    if (const auto* n = method->get("compressibility_axis")) {
+      if (n->is_array()) {
+        job.method.compressibility_direction = Triple(r, *n, "compressibility_axis");
+        const auto& d = job.method.compressibility_direction;
+        if (!(d[0] > 0)) r.Fail(n->source(), "'compressibility_axis' as a direction needs a downstream x component > 0");
+        if (job.body.half_body && d[1] != 0)
+          r.Fail(n->source(), "'compressibility_axis' must lie in the plane y = 0 on a half body (symmetry = \"half\")");
+        job.method.compressibility_axis = "vector";
+      } else {
+        choice("compressibility_axis", {"body", "nose", "wind"}, job.method.compressibility_axis);
+      }
+    }
     if (const auto* n = method->get("rotationality")) {
       if (!n->is_boolean()) r.Fail(n->source(), "'rotationality' must be true or false");
       job.method.rotationality = *n->value<bool>();
+    }
+    if (const auto* n = method->get("planar_quads")) {
+      if (!n->is_boolean()) r.Fail(n->source(), "'planar_quads' must be true or false");
+      job.method.planar_quads = *n->value<bool>();
     }
     if (const auto* n = method->get("min_cone_angle_deg")) {
       job.method.min_cone_angle_deg = r.Number(*n, "min_cone_angle_deg");
@@ -573,6 +589,9 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
     r.Fail(where ? where->source() : root["motion"].node()->source(),
            fmt::format("model '{}' is steady: k > 0 and [motion] need a panel model (\"linear\")", job.method.model));
   }
+  if (purpose == JobPurpose::kRun && job.Unsteady() && job.method.compressibility_axis != "body")
+    r.Fail(root["method"]["compressibility_axis"].node()->source(),
+           "a compressibility axis other than \"body\" is steady only (k > 0 and [motion] need \"body\")");
   if (const toml::table* output = root["output"].as_table()) {
     if (const auto* n = output->get("cp")) {
       const auto v = n->value<std::string>();

@@ -114,6 +114,7 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
   engine::SteadyLinearOptions opt;
   opt.pressure = RuleOf(job.method.pressure);
   opt.gamma = job.flow.gamma;
+  opt.planar_quads = job.method.planar_quads;
   const int base = ComponentIndex(panels, "base");
   const bool base_loads = job.method.base_pressure != BasePressure::kNone && base >= 0;
   const std::vector<bool> include = engine::ForebodyComponents(panels, base_loads);
@@ -138,6 +139,35 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
     for (const auto& motion : motions) u->AddMotion(motion);
     return u;
   };
+  // The compressibility axis (docs/steady-linear.md): the model solves on the panels in axes
+  // along it, the free stream and its derivatives mapped there; Cp is a scalar, so the loads
+  // integrate on the body panels. "wind": the axes of each case's own free stream, a model per
+  // case (solved at zero incidence there).
+  const bool wind_axes = job.method.compressibility_axis == "wind";
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+  if (job.method.compressibility_axis == "vector") {
+    const auto& d = job.method.compressibility_direction;
+    axes = engine::AxesAlong({d[0], d[1], d[2]});
+  } else if (job.method.compressibility_axis == "nose" && job.body.kind == "bent-nose") {
+    const double dn = job.body.nose_deflection_deg * kDeg;  // nose-up: the apex moves to +z
+    axes = engine::AxesAlong({std::cos(dn), 0, -std::sin(dn)});
+  }
+  const bool rotated = !axes.isIdentity(0);
+  const engine::Panels axis_panels = rotated ? engine::RotatedPanels(panels, axes) : engine::Panels{};
+  const engine::Panels& model_panels = rotated ? axis_panels : panels;
+  auto wind_flow = [&](double mach, double a, double b, std::string& warning) {
+    const Eigen::Matrix3d wind = engine::AxesAlong(engine::FlowDirectionOf(a, b).v);
+    const engine::Panels wp = engine::RotatedPanels(panels, wind);
+    double solve_mach = mach;
+    engine::SteadyLinearOptions o = opt;
+    if (unified) {
+      const engine::UnifiedSetup u = engine::PrepareUnified(wp, mach, ref.length, opt, uopt, unified_options, false);
+      solve_mach = u.equivalent.mach;
+      o = u.steady;
+      warning = u.warning;
+    }
+    return engine::SteadyLinearModel(wp, solve_mach, o).SolveDirection(engine::FlowDirectionOf(a, b).In(wind), a, b);
+  };
   auto complex_of = [](const engine::ComplexBodyLoads& l, double engine::BodyLoads::*f) {
     return std::complex<double>(l.re.*f, l.im.*f);
   };
@@ -157,7 +187,7 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
       mach_uopt = uopt;
       if (unified) {
         const engine::UnifiedSetup u =
-            engine::PrepareUnified(panels, mach, ref.length, opt, uopt, unified_options, unsteady);
+            engine::PrepareUnified(model_panels, mach, ref.length, opt, uopt, unified_options, unsteady);
         solve_mach = u.equivalent.mach;
         mach_opt = u.steady;
         mach_uopt = u.unsteady;
@@ -166,8 +196,8 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
                                                     static_cast<double>(u.clamped_panels)};
         steady_row.message = u.warning;
       }
-      model.emplace(panels, solve_mach, mach_opt);
-      f0 = model->Solve(0.0, 0.0);
+      model.emplace(model_panels, solve_mach, mach_opt);
+      f0 = model->SolveDirection(engine::FlowDirectionOf(0, 0).In(axes), 0, 0);
       const engine::BodyLoads la = engine::IntegrateLoads(panels, f0.cp_alpha, ref, include);
       steady_row.CN_alpha = la.CN;
       steady_row.Cm_alpha = la.Cm;
@@ -185,7 +215,7 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
     if (steady_row.status != "ok") model.reset();
     if (model && options.log) {
       const auto& st = model->statistics();
-      options.log(fmt::format("M = {}{}: {} panels ({} active), {} influence pairs, {} blocks (largest {}), "
+      options.log(fmt::format("M = {}{}: {} panels ({} active, {} planar quads), {} influence pairs, {} blocks (largest {}), "
                               "assembled and factored in {:.3f} s",
                               mach,
                               steady_row.unified ? fmt::format(" (unified: M_e = {:.4f}, margin {:.3f}, {} corrected panels)",
@@ -193,7 +223,7 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
                                                                steady_row.unified->superinclination_margin,
                                                                steady_row.unified->corrected_panels)
                                                  : "",
-                              st.panels, st.active_panels, st.nonzeros, st.blocks.blocks, st.blocks.largest_block,
+                              st.panels, st.active_panels, st.quad_pairs, st.nonzeros, st.blocks.blocks, st.blocks.largest_block,
                               Seconds(start)));
     }
     for (double k : job.flow.k) {
@@ -260,9 +290,13 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
           r.message.clear();
           const double a = alpha_deg * kDeg, b = beta_deg * kDeg;
           engine::SteadySurfaceFlow f;
+          std::string wind_warning;
           try {
-            f = model->Solve(a, b);
-          } catch (const engine::InputError& e) {
+            if (panels.mirror_y && b != 0)
+              throw engine::InputError("beta", "a half body (mirrored across y = 0) needs a symmetric flow: beta = 0");
+            f = wind_axes && (a != 0 || b != 0) ? wind_flow(mach, a, b, wind_warning)
+                                                : model->SolveDirection(engine::FlowDirectionOf(a, b).In(axes), a, b);
+          } catch (const std::exception& e) {  // input, superinclined (wind axes), detached, numerical
             r.status = "failed";
             r.message = e.what();
             out.cases.push_back(r);
@@ -300,6 +334,7 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
           }
           std::vector<std::string> notes;
           if (!d.message.empty()) notes.push_back(d.message);
+          if (!wind_warning.empty() && wind_warning != d.message) notes.push_back(wind_warning);
           if (f.vacuum_panels)
             notes.push_back(fmt::format("{} panels at the vacuum limit Cp = {:.4f}", f.vacuum_panels, vacuum_cp));
           if (um) {

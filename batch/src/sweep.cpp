@@ -269,6 +269,7 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
                {"job_path", job.path},
                {"job_text", job.text},
                {"model", job.method.model},
+               {"compressibility_axis", job.method.compressibility_axis},
                {"start_time", started},
                {"end_time", Now()},
                {"host", host},

@@ -63,4 +63,14 @@ Panels MakePanels(const SurfaceMesh& mesh) {
   return p;
 }
 
+Panels RotatedPanels(const Panels& panels, const Eigen::Matrix3d& rows) {
+  Panels p = panels;
+  for (auto* field : {&p.v0, &p.v1, &p.v2, &p.centroid, &p.normal, &p.tangent1, &p.tangent2})
+    for (std::size_t i = 0; i < p.count; ++i) {
+      const Eigen::Vector3d v = rows * Eigen::Vector3d((*field)[0][i], (*field)[1][i], (*field)[2][i]);
+      for (int k = 0; k < 3; ++k) (*field)[k][i] = v[k];
+    }
+  return p;
+}
+
 }  // namespace hypan::engine

@@ -91,8 +91,11 @@ SteadyLinearModel::SteadyLinearModel(const Panels& panels, double mach, const St
       AssembleSteadyInfluence(p, active_, dod_mach_, options.boundary_condition, options.dod, options.panel_mach);
   stats_.nonzeros = m.normalwash.Nonzeros();
   stats_.evaluations = m.evaluations;
+  if (options.planar_quads) quads_ = FindPlanarQuads(p, active_);
+  stats_.quad_pairs = quads_.pairs;
   BlockTriangularSolver solver;
-  solver.Factor(m.normalwash);
+  if (quads_.empty()) solver.Factor(m.normalwash);
+  else solver.Factor(TieRows(m.normalwash, quads_));
   stats_.blocks = solver.statistics();
 
   // Tangency w·(∇φ + a) = -n_x for a = V_inf/U - x̂: four basis right-hand sides (thickness,
@@ -109,7 +112,9 @@ SteadyLinearModel::SteadyLinearModel(const Panels& panels, double mach, const St
     rhs(r, 2) = -w[i].y();
     rhs(r, 3) = -w[i].z();
   }
-  const Eigen::MatrixXd sigma = solver.Solve(rhs);
+  Eigen::MatrixXd tied = rhs;  // rhs itself stays each control point's own normal component
+  TieRightHandSides(tied, quads_);
+  const Eigen::MatrixXd sigma = solver.Solve(tied);
 
   // Velocity at the control points: tangential components from the influence sums, the
   // w component from the boundary condition; solve [w; t1; t2] ∇φ = [...].
@@ -145,16 +150,38 @@ SteadyLinearModel::SteadyLinearModel(const Panels& panels, double mach, const St
   }
 }
 
-SteadySurfaceFlow SteadyLinearModel::Solve(double alpha, double beta) const {
-  const Panels& p = *panels_;
-  if (!std::isfinite(alpha) || !std::isfinite(beta)) throw InputError("alpha", "flow angles must be finite");
-  if (p.mirror_y && beta != 0)
-    throw InputError("beta", "a half body (mirrored across y = 0) needs a symmetric flow: beta = 0");
+Eigen::Matrix3d AxesAlong(const Eigen::Vector3d& direction) {
+  const Eigen::Vector3d x = direction.normalized();
+  const Eigen::Vector3d z = x.cross(Eigen::Vector3d::UnitY()).normalized();
+  Eigen::Matrix3d rows;
+  rows.row(0) = x.transpose();
+  rows.row(1) = z.cross(x).transpose();
+  rows.row(2) = z.transpose();
+  return rows;
+}
+
+FlowDirection FlowDirectionOf(double alpha, double beta) {
   const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta), sb = std::sin(beta);
+  return {{ca * cb, -sb, sa * cb}, {-sa * cb, 0, ca * cb}, {-ca * sb, -cb, -sa * sb}};
+}
+
+SteadySurfaceFlow SteadyLinearModel::Solve(double alpha, double beta) const {
+  if (!std::isfinite(alpha) || !std::isfinite(beta)) throw InputError("alpha", "flow angles must be finite");
+  if (panels_->mirror_y && beta != 0)
+    throw InputError("beta", "a half body (mirrored across y = 0) needs a symmetric flow: beta = 0");
+  return SolveDirection(FlowDirectionOf(alpha, beta), alpha, beta);
+}
+
+SteadySurfaceFlow SteadyLinearModel::SolveDirection(const FlowDirection& d, double alpha, double beta) const {
+  const Panels& p = *panels_;
+  if (!d.v.allFinite() || !d.dv_alpha.allFinite() || !d.dv_beta.allFinite())
+    throw InputError("alpha", "flow directions must be finite");
+  if (p.mirror_y && std::abs(d.v.y()) > 1e-12)
+    throw InputError("beta", "a half body (mirrored across y = 0) needs a symmetric flow: beta = 0");
   // a = V_inf/U - x̂ and its derivatives.
-  const Eigen::Vector3d a{ca * cb - 1, -sb, sa * cb};
-  const Eigen::Vector3d a_alpha{-sa * cb, 0, ca * cb};
-  const Eigen::Vector3d a_beta{-ca * sb, -cb, -sa * sb};
+  const Eigen::Vector3d a = d.v - Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d& a_alpha = d.dv_alpha;
+  const Eigen::Vector3d& a_beta = d.dv_beta;
 
   SteadySurfaceFlow f;
   f.alpha = alpha;

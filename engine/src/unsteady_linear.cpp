@@ -12,9 +12,7 @@
 
 namespace hypan::engine {
 
-Eigen::Vector3d FreeStreamDirection(double alpha, double beta) {
-  return {std::cos(alpha) * std::cos(beta), -std::sin(beta), std::sin(alpha) * std::cos(beta)};
-}
+Eigen::Vector3d FreeStreamDirection(double alpha, double beta) { return FlowDirectionOf(alpha, beta).v; }
 
 // With the unified model's vacuum limit at M∞ a mean panel at vacuum has no first-order pressure
 // (its steady derivatives are zero too).
@@ -38,7 +36,8 @@ UnsteadyLinearModel::UnsteadyLinearModel(const SteadyLinearModel& steady, double
   influence_ = AssembleHarmonicInfluence(p, active_, steady.DomainMach(), steady_options_.boundary_condition, k / ref_length,
                                          options.kernel, steady_options_.dod, options.time_mach,
                                          steady_options_.panel_mach);
-  solver_.Factor(influence_.normalwash);
+  if (steady.quads().empty()) solver_.Factor(influence_.normalwash);
+  else solver_.Factor(TieRows(influence_.normalwash, steady.quads()));  // the planar quads' shared strengths
   influence_.normalwash.values = {};  // factored: only the pattern is needed from here on
   influence_.normalwash.values.shrink_to_fit();
   stats_.pairs = influence_.evaluations;
@@ -83,7 +82,9 @@ std::size_t UnsteadyLinearModel::AddMotion(const MotionField& m) {
     rhs(r, 0) = Complex(0, k_ * w_[i].dot(m.h_hat[i]));
     for (int c = 0; c < 3; ++c) rhs(r, c + 1) = w_[i].dot(m.dh[c][i]);
   }
-  const Eigen::MatrixXcd sol = solver_.Solve(rhs);
+  Eigen::MatrixXcd tied = rhs;  // rhs itself stays each control point's own normal component
+  TieRightHandSides(tied, steady_->quads());
+  const Eigen::MatrixXcd sol = solver_.Solve(tied);
 
   Basis b;
   for (int c = 0; c < 4; ++c) {
@@ -237,7 +238,8 @@ PressureFunctionals UnsteadyLinearModel::Functionals(const SteadySurfaceFlow& me
   Eigen::MatrixXcd b(N, M);
   for (std::size_t j = 0; j < n; ++j)
     for (std::size_t f = 0; f < m; ++f) b(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(f)) = y[j * m + f];
-  const Eigen::MatrixXcd z = solver_.SolveTransposed(b);
+  Eigen::MatrixXcd z = solver_.SolveTransposed(b);
+  UntieAdjoint(z, steady_->quads());
   for (std::size_t j = 0; j < n; ++j)
     for (std::size_t f = 0; f < m; ++f) out.u_[f][j] += z(static_cast<Eigen::Index>(j), static_cast<Eigen::Index>(f));
   return out;

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The command-line contract of `hypan`, exercised as a user would (run by ctest)."""
 import json
+import math
 import os
 import subprocess
 import sys
@@ -159,6 +160,41 @@ class Cli(unittest.TestCase):
             piece = ET.parse(out).getroot().find("PolyData/Piece")
             names = [a.get("Name") for a in piece.find("CellData")]
             self.assertEqual(sum(n.startswith("Cp ") for n in names), 4)
+
+    def test_compressibility_axis_options_agree_where_they_must(self):
+        import h5py
+        head = ('[body]\nkind = "bent-nose"\nnose_length = 3\ndiameter = 1\ncylinder_length = 3\n'
+                'nose_deflection_deg = DEFL\naxial_panels = 24\ncircumferential_panels = 16\nsymmetry = "half"\n'
+                '[flow]\nmach = 2.5\nalpha_deg = [-2, 0, 3]\n[method]\n')
+
+        def cases(defl, axis):
+            p = run("run", self.write_job(head.replace("DEFL", defl) + f"compressibility_axis = {axis}\n"), "--json")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            return json.loads(p.stdout)["cases"]
+        body, nose, wind = (cases("0", a) for a in ('"body"', '"nose"', '"wind"'))
+        along = cases("0", f"[{math.cos(math.radians(3))!r}, 0, {math.sin(math.radians(3))!r}]")
+        for b, n, w, v in zip(body, nose, wind, along):
+            self.assertAlmostEqual(n["CN"], b["CN"], places=12)  # undeflected: the nose axis is the body axis
+            if b["alpha_deg"] == 0:
+                self.assertAlmostEqual(w["CN"], b["CN"], places=12)  # the wind axis at zero incidence
+            if b["alpha_deg"] == 3:  # a case's wind axis is the fixed direction of its free stream
+                for key in ("CN", "CA", "Cm"):
+                    self.assertAlmostEqual(w[key], v[key], places=10)
+                self.assertGreater(abs(w["CN"] / b["CN"] - 1), 0.01)  # another linearisation
+        bent, vector = cases("2", '"nose"'), cases("2", "[0.99939082701909576, 0, -0.034899496702500969]")
+        for n, v in zip(bent, vector):  # "nose" is the direction (cos 2°, 0, -sin 2°)
+            self.assertAlmostEqual(n["CL"], v["CL"], places=10)
+            self.assertAlmostEqual(n["Ch"], v["Ch"], places=10)
+        with tempfile.TemporaryDirectory() as d:
+            out = Path(d) / "a.h5"
+            name = self.write_job(head.replace("DEFL", "2") + 'compressibility_axis = "nose"\n')
+            self.assertEqual(run("run", name, "--out", str(out)).returncode, 0)
+            with h5py.File(out, "r") as f:
+                self.assertEqual(f["meta"].attrs["compressibility_axis"], "nose")
+        p = run("run", self.write_job(head.replace("DEFL", "2") + 'compressibility_axis = "wind"\n[motion]\n'
+                                      'rigid = ["pitch"]\n'))
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("steady only", p.stderr)
 
     def test_unified_job_reports_the_equivalent_mach_in_json_and_hdf5(self):
         import h5py

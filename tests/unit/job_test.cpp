@@ -203,6 +203,24 @@ TEST(Job, UnifiedModelKeys) {
             std::string::npos);
 }
 
+TEST(Job, CompressibilityAxisKey) {
+  const std::string head = "[body]\nhalf_angle_deg = 5\n[flow]\nmach = 3\n[method]\n";
+  EXPECT_EQ(ParseJobText(head, "job.toml").method.compressibility_axis, "body");
+  for (const char* v : {"body", "nose", "wind"})
+    EXPECT_EQ(ParseJobText(head + "compressibility_axis = \"" + v + "\"\n", "job.toml").method.compressibility_axis, v);
+  const Job j = ParseJobText(head + "compressibility_axis = [1, 0, -0.05]\n", "job.toml");
+  EXPECT_EQ(j.method.compressibility_axis, "vector");
+  EXPECT_EQ(j.method.compressibility_direction[2], -0.05);
+  EXPECT_NE(ErrorOf(head + "compressibility_axis = \"stability\"\n").find("job.toml:6"), std::string::npos);
+  EXPECT_NE(ErrorOf(head + "compressibility_axis = [-1, 0, 0]\n").find("downstream"), std::string::npos);
+  EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\nsymmetry = \"half\"\n[flow]\nmach = 3\n[method]\n"
+                    "compressibility_axis = [1, 0.1, 0]\n")
+                .find("plane y = 0"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(head + "compressibility_axis = \"wind\"\n[motion]\nrigid = [\"pitch\"]\n").find("steady only"),
+            std::string::npos);
+}
+
 TEST(Job, MissingFileIsAJobError) { EXPECT_THROW(ParseJobFile("/nonexistent/job.toml"), JobError); }
 
 }  // namespace

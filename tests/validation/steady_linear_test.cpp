@@ -3,6 +3,7 @@
 // axial source line (von Kármán–Moore, written here independently), symmetries, and the
 // analytic alpha derivative. docs/steady-linear.md.
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include "hypan/engine/influence_assembly.h"
 #include "hypan/engine/loads.h"
 #include "hypan/engine/panels.h"
+#include "hypan/engine/planar_quads.h"
 #include "hypan/engine/steady_linear.h"
 #include "support/test_bodies.h"
 
@@ -81,7 +83,18 @@ TEST(SteadyLinear, BlockSolveEqualsDenseLu) {
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(p.count));
   for (std::size_t i = 0; i < p.count; ++i)
     if (model.active()[i]) rhs(static_cast<Eigen::Index>(i)) = -p.normal[0][i];
-  const Eigen::VectorXd dense = d.normalwash.partialPivLu().solve(rhs);
+  // The planar quads' tie written densely: strengths P s (one per quad), equations R (area means).
+  const PlanarQuads& q = model.quads();
+  ASSERT_GT(q.pairs, 0u);
+  std::vector<int> unknown(p.count, -1);
+  int m = 0;
+  for (std::size_t i = 0; i < p.count; ++i) unknown[i] = q.Lead(i) == static_cast<int>(i) ? m++ : unknown[static_cast<std::size_t>(q.Lead(i))];
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(p.count), m), R = P.transpose();
+  for (std::size_t i = 0; i < p.count; ++i) {
+    P(static_cast<Eigen::Index>(i), unknown[i]) = 1;
+    R(unknown[i], static_cast<Eigen::Index>(i)) = q.lead_weight[i];
+  }
+  const Eigen::VectorXd dense = P * (R * d.normalwash * P).partialPivLu().solve(R * rhs);
   const Eigen::VectorXd& sparse = model.basis_sources()[0];
   EXPECT_LT((dense - sparse).cwiseAbs().maxCoeff(), 1e-10 * dense.cwiseAbs().maxCoeff());
   EXPECT_GT(model.statistics().blocks.blocks, 10u);  // the cone ordering is used
@@ -209,16 +222,19 @@ BodyErrors ParabolicBodyErrors(int axial, int circumferential) {
 // The reference itself is slender-body accurate only: f = R R' is the small-(βR') limit of the
 // exact line-source strength, off by O((βR')^2) ≈ 2 % near x = 0.1 (it is 1.5 % on a cone of the
 // nose's angle, cone_linear.h). Measured (mean / worst, relative to max |Cp| = 0.03):
-// 30 x 16 panels 3.9 % / 12 %, 60 x 32 panels 3.2 % / 13 %; the worst values alternate between the
-// two triangles of a quad (docs/steady-linear.md). The thresholds leave a margin of about 1.4
-// and still fail for a sign or factor error; an exact-condition (Volterra) line source would
-// make this test sharper.
+// 30 x 16 panels 3.0 % / 10.6 %, 60 x 32 panels 3.1 % / 7.3 % (the means at the reference's own
+// floor; with each triangle its own strength 3.9 % / 12 % and 3.2 % / 13 %, the worst values
+// alternating between the two triangles of a quad, docs/steady-linear.md). The thresholds leave
+// a margin of about 1.4 and still fail for a sign or factor error; an exact-condition (Volterra)
+// line source would make this test sharper.
 TEST(SteadyLinear, SlenderParabolicBodyMatchesTheSourceLineSolution) {
   const BodyErrors coarse = ParabolicBodyErrors(30, 16), fine = ParabolicBodyErrors(60, 32);
+  std::printf("  mean / worst |Cp error|: 30 x 16 %.4f / %.4f, 60 x 32 %.4f / %.4f\n", coarse.mean, coarse.worst,
+              fine.mean, fine.worst);
   EXPECT_LT(coarse.mean, 0.055);
   EXPECT_LT(fine.mean, 0.045);
-  EXPECT_LT(fine.mean, coarse.mean);
-  EXPECT_LT(fine.worst, 0.18);
+  EXPECT_LT(fine.worst, coarse.worst);
+  EXPECT_LT(fine.worst, 0.11);
 }
 
 TEST(SteadyLinear, AlphaToMinusAlphaFlipsNormalForceAndPitchingMomentExactly) {
@@ -286,6 +302,50 @@ TEST(SteadyLinear, SuperinclinedPanelsAreReportedWithTheAdmissibleMach) {
   }
   EXPECT_NO_THROW(SteadyLinearModel(p, 5.5, Options(PressureRule::kIsentropic)));
   EXPECT_THROW(SteadyLinearModel(p, 1.0, Options(PressureRule::kIsentropic)), InputError);
+}
+
+// Exact linear theory of a cylinder whose incidence jumps at x = x_j (python/cylinder_incidence_jump.py,
+// Laplace transform in x and Bessel K1 in r): the normal force from the jump to
+// X = (x - x_j)/(B a) over the slender-body impulse 2 q S α. Values at X = 1.5 and 4.0.
+constexpr double kJumpImpulse15 = 0.954209, kJumpImpulse40 = 1.136865;
+
+// The jump: a bent nose (2°, nose-up) at body incidence -2°, so the nose lies along the free
+// stream and only the cylinder is at incidence. With the Mach cones along the nose the panel
+// method follows exact linear theory: measured 1.006 (X 1.5) and 1.020 (X 4) on 90 x 48 panels,
+// 1.003 at X 4 on 180 x 96; the guards 3 % and 5 % allow for the mesh and for the tilted
+// cylinder drifting off the theory's straight one (α X B a, a fifth of the radius at X 1.5).
+// Along the body axis the nose is 2° off the Mach cones' axis and the cylinder's response loses
+// a quarter: 0.733 (docs/steady-linear.md, "Compressibility axis").
+TEST(SteadyLinear, IncidenceJumpOnACylinderFollowsExactLinearTheory) {
+  const double M = 3.5, a = 0.875, d = 2 * kDeg, alpha = -2 * kDeg, xj = 7.0;
+  const double Ba = std::sqrt(M * M - 1) * a;
+  BodySpec s = testing_support::OgiveCylinder(xj, 2 * a, 4.0 * Ba);
+  s.kind = "bent-nose";
+  s.nose_deflection_deg = 2.0;
+  s.axial_panels = 90;
+  s.circumferential_panels = 48;
+  s.half_body = true;
+  const Panels body = MakePanels(MakeBody(s));
+  const double impulse = 2 * std::numbers::pi * a * a * alpha;  // 2 S α per q
+  // The cylinder's normal force (body axes, per q) up to X, over the impulse.
+  auto share = [&](const SteadySurfaceFlow& f, double X) {
+    double cn = 0;
+    for (std::size_t i = 0; i < body.count; ++i)
+      if (body.component_names[body.component[i]] == "afterbody" && body.centroid[0][i] < xj + X * Ba)
+        cn -= 2 * f.cp[i] * body.normal[2][i] * body.area[i];  // both halves
+    return cn / impulse;
+  };
+  const Eigen::Matrix3d axes = AxesAlong({std::cos(d), 0, -std::sin(d)});
+  const Panels along_nose = RotatedPanels(body, axes);
+  const SteadySurfaceFlow fn =
+      SteadyLinearModel(along_nose, M, Options(PressureRule::kIsentropic)).SolveDirection(FlowDirectionOf(alpha, 0).In(axes), alpha, 0);
+  const SteadySurfaceFlow fb = SteadyLinearModel(body, M, Options(PressureRule::kIsentropic)).Solve(alpha, 0);
+  const double n15 = share(fn, 1.5), n40 = share(fn, 4.0), b15 = share(fb, 1.5);
+  std::printf("  cylinder normal force / exact: nose axis %.4f (X 1.5), %.4f (X 4); body axis %.4f (X 1.5)\n",
+              n15 / kJumpImpulse15, n40 / kJumpImpulse40, b15 / kJumpImpulse15);
+  EXPECT_NEAR(n15 / kJumpImpulse15, 1.0, 0.03);
+  EXPECT_NEAR(n40 / kJumpImpulse40, 1.0, 0.05);
+  EXPECT_LT(b15 / kJumpImpulse15, 0.85);  // the body axis, shown failing
 }
 
 }  // namespace

@@ -48,6 +48,15 @@ enum class BasePressure { kNone, kVacuum, kValue };
 
 struct MethodSpec {
   std::string model = "linear";
+  // The linear problem's compressibility axis (the Mach cones' axis; docs/steady-linear.md,
+  // "Compressibility axis"): "body" (x̂), "nose" (a bent nose's own axis; x̂ on other bodies),
+  // "vector" (compressibility_direction, body axes), each one matrix per Mach number for every
+  // flow angle; or "wind" (each case's free stream, one matrix per case). Not "body": steady only.
+  std::string compressibility_axis = "body";
+  std::array<double, 3> compressibility_direction{1.0, 0.0, 0.0};
+  // The two triangles of each planar quad share one source strength (engine/planar_quads.h);
+  // false: every triangle its own (for discretisation studies).
+  bool planar_quads = true;
   std::string pressure = "isentropic";  // linear, slender-body, second-order, isentropic
   // Loads on the base component: none (forebody only), the vacuum limit, or a given Cp.
   BasePressure base_pressure = BasePressure::kNone;

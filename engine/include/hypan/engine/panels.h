@@ -37,4 +37,9 @@ struct Panels {
 // mesh (mirror_y) gives half-body panels; their mirror images are implied.
 Panels MakePanels(const SurfaceMesh& mesh);
 
+// The panels in rotated axes: every point and direction mapped by `rows` (an orthonormal matrix
+// whose rows are the new axes in the old coordinates); indices, areas and neighbours kept. A
+// half body stays one only if the rotation keeps the plane y = 0 (the caller checks).
+Panels RotatedPanels(const Panels& panels, const Eigen::Matrix3d& rows);
+
 }  // namespace hypan::engine

@@ -18,6 +18,7 @@
 #include "hypan/engine/cone_linear.h"
 #include "hypan/engine/domain_of_dependence.h"
 #include "hypan/engine/panels.h"
+#include "hypan/engine/planar_quads.h"
 #include "hypan/kernels/pressure_rules.h"
 
 namespace hypan::engine {
@@ -53,6 +54,9 @@ struct SteadyLinearOptions {
   // model's local equivalent Mach numbers, docs/unified-model.md); empty: the model's Mach number
   // everywhere. The domain of dependence then follows the smallest (the widest Mach cones).
   std::vector<double> panel_mach;
+  // The two triangles of each planar quad carry one source strength (planar_quads.h): off only
+  // to study the triangle-by-triangle discretisation.
+  bool planar_quads = true;
 };
 
 // One flow condition on the surface. Passive panels hold Cp = 0 and zero derivatives.
@@ -65,8 +69,23 @@ struct SteadySurfaceFlow {
 
 struct SteadyLinearStatistics {
   std::size_t panels = 0, active_panels = 0, nonzeros = 0, evaluations = 0;
+  std::size_t quad_pairs = 0;  // planar quads whose triangles share one strength
   BlockStatistics blocks;
 };
+
+// Axes with x' along `direction` (any length > 0): rows x' = direction/|direction|, z' along
+// x' × ŷ, y' = z' × x', in the current coordinates. A direction in the plane y = 0 gives a
+// rotation about ŷ (a half body stays on y >= 0); x̂ gives the identity. Rotating the panels by
+// it (RotatedPanels) makes `direction` the compressibility axis (the Mach cones' axis).
+Eigen::Matrix3d AxesAlong(const Eigen::Vector3d& direction);
+
+// The free-stream direction V/|V| = (cos α cos β, -sin β, sin α cos β) (docs/conventions.md) and
+// its derivatives in α and β, in body axes; In(axes) maps all three to other axes.
+struct FlowDirection {
+  Eigen::Vector3d v, dv_alpha, dv_beta;
+  FlowDirection In(const Eigen::Matrix3d& axes) const { return {axes * v, axes * dv_alpha, axes * dv_beta}; }
+};
+FlowDirection FlowDirectionOf(double alpha, double beta);
 
 // 1 for the panels carrying singularities: those outside the `passive` components.
 std::vector<char> ActiveFlags(const Panels& panels, const std::vector<std::string>& passive);
@@ -84,6 +103,12 @@ class SteadyLinearModel {
 
   // Throws InputError("beta") for beta != 0 on a half body.
   SteadySurfaceFlow Solve(double alpha, double beta) const;
+  // The flow of unit free-stream direction d.v in the model's axes, d.dv_alpha and d.dv_beta
+  // giving cp_alpha and cp_beta; (alpha, beta) are only recorded. Solve(α, β) is
+  // SolveDirection(FlowDirectionOf(α, β)); a model on panels in other axes (RotatedPanels by
+  // `axes`) solves SolveDirection(FlowDirectionOf(α, β).In(axes)). Throws InputError("beta") for
+  // a direction out of the plane y = 0 on a half body.
+  SteadySurfaceFlow SolveDirection(const FlowDirection& d, double alpha, double beta) const;
 
   double mach() const { return mach_; }
   // The Mach number of panel i's wave operator and pressure rule (SteadyLinearOptions::panel_mach).
@@ -94,6 +119,8 @@ class SteadyLinearModel {
   const SteadyLinearOptions& options() const { return options_; }
   const std::vector<char>& active() const { return active_; }
   const SteadyLinearStatistics& statistics() const { return stats_; }
+  // The strength ties (empty with options().planar_quads off), shared by the harmonic model.
+  const PlanarQuads& quads() const { return quads_; }
   // Source densities (per U) of the basis problems: thickness (k = 0) and unit free-stream
   // perturbations a = V_inf/U - x̂ along x, y, z (k = 1..3); and their velocities ∇φ per panel.
   const std::array<Eigen::VectorXd, 4>& basis_sources() const { return sigma_; }
@@ -104,6 +131,7 @@ class SteadyLinearModel {
   double mach_, dod_mach_ = 0;
   SteadyLinearOptions options_;
   std::vector<char> active_;
+  PlanarQuads quads_;
   std::array<Eigen::VectorXd, 4> sigma_;
   std::array<std::vector<Eigen::Vector3d>, 4> velocity_;  // ∇φ per panel of each basis problem
   SteadyLinearStatistics stats_;
