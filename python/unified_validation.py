@@ -215,8 +215,9 @@ def ckem(hypan, out, tmp, md):
     fig.savefig(out / "unified_ckem_cp.png", dpi=100)
     plt.close(fig)
     md += ["Cp of the panels along the lower and upper meridians (the paper's Figs. 3-7; its CFL3D curves are given "
-           "only as figures). Behind the bent nose's junction the constant-source panels show the linear "
-           "method's saw-tooth response to the slope kink:", "",
+           "only as figures). Single afterbody panels scatter (up to Cp 0.02 near x = 36 in; the M 6 Mach cones "
+           "reach only one or two panels of a ring upstream); the loads they carry move CL by under 1.4 % between meshes "
+           "(docs/unified-model.md):", "",
            "![CKEM Cp](unified_ckem_cp.png)", ""]
     return devs
 

@@ -140,13 +140,16 @@ double Order(const std::vector<double>& e) { return std::log2(e[e.size() - 2] / 
 // The panel solution converges to the closed-form linear cone of the same boundary condition,
 // at first order in the circumferential spacing (docs/steady-linear.md: constant-strength
 // panels on a faceted cone). Measured over the 9 cases, 64 -> 128 -> 256 facets: relative Cp
-// error 2.0-7.0e-3 -> 1.4-3.9e-3 -> 0.8-2.1e-3, CN_alpha 0.4-3.3 % -> 0.25-1.7 % -> 0.13-0.86 %
-// (order 0.9-1.0), x_cp/l within 2.1e-4; the thresholds leave a margin of about 1.5-2.
+// error 1.7-4.5e-3 -> 1.2-2.7e-3 -> 0.7-1.4e-3, CN_alpha 0.32-0.71 % -> 0.18-0.39 % -> 0.10-0.20 %
+// (order 0.85-1.0), x_cp/l within 3.5e-5 (with a strength per triangle, before the planar-quad tie:
+// 0.8-2.1e-3, 0.13-0.86 %, 2.1e-4); the thresholds leave a margin of about 3-6.
 TEST(SteadyLinearCone, CpAndNormalForceConvergeToTheClosedFormWithExactTangency) {
   for (double M : {1.5, 2.0, 3.0})
     for (double sigma : {2.5, 5.0, 10.0}) {
       const ConeErrors e = ConeConvergence(M, sigma, LinearBoundaryCondition::kExactTangency, {64, 128, 256});
       SCOPED_TRACE(testing::Message() << "M " << M << " sigma " << sigma);
+      std::printf("  M %.1f, %.1f deg: Cp error %.1e %.1e %.1e, CN_alpha %.2f %.2f %.2f %%, x_cp %.1e\n", M, sigma,
+                  e.cp[0], e.cp[1], e.cp[2], 100 * e.cn_alpha[0], 100 * e.cn_alpha[1], 100 * e.cn_alpha[2], e.xcp[2]);
       EXPECT_LT(e.cp.back(), 4e-3);
       EXPECT_LT(e.cn_alpha.back(), 1.3e-2);
       EXPECT_LT(e.xcp.back(), 5e-4);
