@@ -80,13 +80,7 @@ BENCHMARK(BM_UnifiedHarmonicCase)->ArgName("unified")->Arg(0)->Arg(1)->Unit(benc
 
 // The CKEM body (jobs/ckem-bent-nose.toml: 5,806 half-body panels) at M 6, one steady case.
 void BM_UnifiedCkemCase(benchmark::State& state) {
-  BodySpec s = hypan::testing_support::OgiveCylinder(7.0, 1.75, 33.25);
-  s.kind = "bent-nose";
-  s.nose_deflection_deg = 2;
-  s.axial_panels = 120;
-  s.circumferential_panels = 48;
-  s.half_body = true;
-  const Panels p = MakePanels(MakeBody(s));
+  const Panels p = MakePanels(MakeBody(hypan::testing_support::BentNose(7.0, 1.75, 33.25, 2.0, 120, 48, true)));
   const LoadReference ref{2.405, 40.25, Eigen::Vector3d::Zero()};
   const auto include = ForebodyComponents(p, false);
   for (auto _ : state) {

@@ -156,7 +156,8 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
   const engine::Panels axis_panels = rotated ? engine::RotatedPanels(panels, axes) : engine::Panels{};
   const engine::Panels& model_panels = rotated ? axis_panels : panels;
   auto wind_flow = [&](double mach, double a, double b, std::string& warning) {
-    const Eigen::Matrix3d wind = engine::AxesAlong(engine::FlowDirectionOf(a, b).v);
+    const engine::FlowDirection flow = engine::FlowDirectionOf(a, b);
+    const Eigen::Matrix3d wind = engine::AxesAlong(flow.v);
     const engine::Panels wp = engine::RotatedPanels(panels, wind);
     double solve_mach = mach;
     engine::SteadyLinearOptions o = opt;
@@ -166,7 +167,7 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
       o = u.steady;
       warning = u.warning;
     }
-    return engine::SteadyLinearModel(wp, solve_mach, o).SolveDirection(engine::FlowDirectionOf(a, b).In(wind), a, b);
+    return engine::SteadyLinearModel(wp, solve_mach, o).SolveDirection(flow.In(wind), a, b);
   };
   auto complex_of = [](const engine::ComplexBodyLoads& l, double engine::BodyLoads::*f) {
     return std::complex<double>(l.re.*f, l.im.*f);

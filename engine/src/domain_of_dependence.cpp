@@ -182,18 +182,23 @@ struct DomainOfDependence::Impl {
   }
 };
 
-Eigen::Matrix3d WindAxes(double alpha, double beta) {
-  const Eigen::Vector3d e1(std::cos(alpha) * std::cos(beta), -std::sin(beta), std::sin(alpha) * std::cos(beta));
-  Eigen::Vector3d e2 = e1.cross(Eigen::Vector3d::UnitZ());
-  if (e2.norm() < 1e-8) e2 = e1.cross(Eigen::Vector3d::UnitY());
-  e2.normalize();
-  const Eigen::Vector3d e3 = e1.cross(e2);
-  Eigen::Matrix3d m;
-  m.row(0) = e1;
-  m.row(1) = e2;
-  m.row(2) = e3;
-  return m;
+FlowDirection FlowDirectionOf(double alpha, double beta) {
+  const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta), sb = std::sin(beta);
+  return {{ca * cb, -sb, sa * cb}, {-sa * cb, 0, ca * cb}, {-ca * sb, -cb, -sa * sb}};
 }
+
+Eigen::Matrix3d AxesAlong(const Eigen::Vector3d& direction) {
+  const Eigen::Vector3d x = direction.normalized();
+  Eigen::Vector3d z = x.cross(Eigen::Vector3d::UnitY());
+  z = z.norm() < 1e-8 ? Eigen::Vector3d::UnitZ() : z.normalized();
+  Eigen::Matrix3d rows;
+  rows.row(0) = x.transpose();
+  rows.row(1) = z.cross(x).transpose();
+  rows.row(2) = z.transpose();
+  return rows;
+}
+
+Eigen::Matrix3d WindAxes(double alpha, double beta) { return AxesAlong(FlowDirectionOf(alpha, beta).v); }
 
 DomainOfDependence::DomainOfDependence(const Panels& p, const FreeStream& fs, DodMethod method,
                                        double relative_tolerance)

@@ -150,21 +150,6 @@ SteadyLinearModel::SteadyLinearModel(const Panels& panels, double mach, const St
   }
 }
 
-Eigen::Matrix3d AxesAlong(const Eigen::Vector3d& direction) {
-  const Eigen::Vector3d x = direction.normalized();
-  const Eigen::Vector3d z = x.cross(Eigen::Vector3d::UnitY()).normalized();
-  Eigen::Matrix3d rows;
-  rows.row(0) = x.transpose();
-  rows.row(1) = z.cross(x).transpose();
-  rows.row(2) = z.transpose();
-  return rows;
-}
-
-FlowDirection FlowDirectionOf(double alpha, double beta) {
-  const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta), sb = std::sin(beta);
-  return {{ca * cb, -sb, sa * cb}, {-sa * cb, 0, ca * cb}, {-ca * sb, -cb, -sa * sb}};
-}
-
 SteadySurfaceFlow SteadyLinearModel::Solve(double alpha, double beta) const {
   if (!std::isfinite(alpha) || !std::isfinite(beta)) throw InputError("alpha", "flow angles must be finite");
   if (panels_->mirror_y && beta != 0)

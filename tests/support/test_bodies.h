@@ -14,6 +14,19 @@ inline engine::BodySpec OgiveCylinder(double nose_length, double diameter, doubl
   return s;
 }
 
+// The bent-nose body: a tangent-ogive nose turned nose-up by deflection_deg about the junction,
+// on a cylinder, paneled axial x circumferential (half: y >= 0, mirrored).
+inline engine::BodySpec BentNose(double nose_length, double diameter, double cylinder_length, double deflection_deg,
+                                 int axial, int circumferential, bool half = false) {
+  engine::BodySpec s = OgiveCylinder(nose_length, diameter, cylinder_length);
+  s.kind = "bent-nose";
+  s.nose_deflection_deg = deflection_deg;
+  s.axial_panels = axial;
+  s.circumferential_panels = circumferential;
+  s.half_body = half;
+  return s;
+}
+
 // The benchmarks' 4,032-panel tangent-ogive-cylinder (nose 3, diameter 1, cylinder 7; 63 x 32).
 inline engine::BodySpec BenchmarkOgiveCylinder() {
   engine::BodySpec s = OgiveCylinder(3.0, 1.0, 7.0);

@@ -47,12 +47,7 @@ TEST(PlanarQuads, PairsEveryQuadOfABodyOfRevolution) {
 }
 
 TEST(PlanarQuads, ShearedBentNoseQuadsArePairedToo) {
-  BodySpec s = testing_support::OgiveCylinder(7.0, 1.75, 10.0);
-  s.kind = "bent-nose";
-  s.nose_deflection_deg = 4.0;
-  s.axial_panels = 40;
-  s.circumferential_panels = 24;
-  const Panels p = MakePanels(MakeBody(s));
+  const Panels p = MakePanels(MakeBody(testing_support::BentNose(7.0, 1.75, 10.0, 4.0, 40, 24)));
   const std::vector<char> active = ActiveFlags(p, {"base"});
   const auto n_active = static_cast<std::size_t>(std::count(active.begin(), active.end(), 1));
   EXPECT_EQ(FindPlanarQuads(p, active).pairs, (n_active - 24) / 2);

@@ -322,13 +322,7 @@ constexpr double kJumpImpulse15 = 0.954209, kJumpImpulse40 = 1.136865;
 TEST(SteadyLinear, IncidenceJumpOnACylinderFollowsExactLinearTheory) {
   const double M = 3.5, a = 0.875, d = 2 * kDeg, alpha = -2 * kDeg, xj = 7.0;
   const double Ba = std::sqrt(M * M - 1) * a;
-  BodySpec s = testing_support::OgiveCylinder(xj, 2 * a, 4.0 * Ba);
-  s.kind = "bent-nose";
-  s.nose_deflection_deg = 2.0;
-  s.axial_panels = 90;
-  s.circumferential_panels = 48;
-  s.half_body = true;
-  const Panels body = MakePanels(MakeBody(s));
+  const Panels body = MakePanels(MakeBody(testing_support::BentNose(xj, 2 * a, 4.0 * Ba, 2.0, 90, 48, true)));
   const double impulse = 2 * std::numbers::pi * a * a * alpha;  // 2 S α per q
   // The cylinder's normal force (body axes, per q) up to X, over the impulse.
   auto share = [&](const SteadySurfaceFlow& f, double X) {

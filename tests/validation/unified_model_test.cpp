@@ -218,12 +218,7 @@ TEST(UnifiedModel, PitchAtVanishingFrequencyIsTheCorrectedIncidenceDerivative) {
 // Loads, hinge moments and generalized forces through the adjoint functionals carry the diagonal
 // correction exactly as the direct solve does (bent nose at M 6, incidence, rigid and vertex modes).
 TEST(UnifiedModel, AdjointFunctionalsIncludeTheCorrection) {
-  BodySpec s = testing_support::OgiveCylinder(2.0, 0.6, 1.5);
-  s.kind = "bent-nose";
-  s.nose_deflection_deg = 2;
-  s.axial_panels = 14;
-  s.circumferential_panels = 12;
-  const SurfaceMesh mesh = MakeBody(s);
+  const SurfaceMesh mesh = MakeBody(testing_support::BentNose(2.0, 0.6, 1.5, 2.0, 14, 12));
   const Panels p = MakePanels(mesh);
   const UnifiedSetup u = PrepareUnified(p, 6.0, 3.5, {}, {}, {}, true);
   const SteadyLinearModel steady(p, u.equivalent.mach, u.steady);

@@ -324,13 +324,7 @@ TEST(UnsteadyLinear, RigidModeGeneralizedForcesAreTheLoadsAndVertexModesAreExact
 // the direct solve does, on full and half bodies at incidence (the "further mode" path).
 TEST(UnsteadyLinear, AdjointFunctionalsEqualTheDirectSolution) {
   for (const bool half : {false, true}) {
-    BodySpec s = testing_support::OgiveCylinder(2.0, 0.6, 1.5);
-    s.kind = "bent-nose";
-    s.nose_deflection_deg = 3;
-    s.axial_panels = 14;
-    s.circumferential_panels = 12;
-    s.half_body = half;
-    const SurfaceMesh mesh = MakeBody(s);
+    const SurfaceMesh mesh = MakeBody(testing_support::BentNose(2.0, 0.6, 1.5, 3.0, 14, 12, half));
     const Panels p = MakePanels(mesh);
     const SteadyLinearModel steady(p, 2.2);
     UnsteadyLinearModel model(steady, 0.8, 3.5);

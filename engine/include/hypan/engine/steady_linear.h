@@ -73,20 +73,6 @@ struct SteadyLinearStatistics {
   BlockStatistics blocks;
 };
 
-// Axes with x' along `direction` (any length > 0): rows x' = direction/|direction|, z' along
-// x' × ŷ, y' = z' × x', in the current coordinates. A direction in the plane y = 0 gives a
-// rotation about ŷ (a half body stays on y >= 0); x̂ gives the identity. Rotating the panels by
-// it (RotatedPanels) makes `direction` the compressibility axis (the Mach cones' axis).
-Eigen::Matrix3d AxesAlong(const Eigen::Vector3d& direction);
-
-// The free-stream direction V/|V| = (cos α cos β, -sin β, sin α cos β) (docs/conventions.md) and
-// its derivatives in α and β, in body axes; In(axes) maps all three to other axes.
-struct FlowDirection {
-  Eigen::Vector3d v, dv_alpha, dv_beta;
-  FlowDirection In(const Eigen::Matrix3d& axes) const { return {axes * v, axes * dv_alpha, axes * dv_beta}; }
-};
-FlowDirection FlowDirectionOf(double alpha, double beta);
-
 // 1 for the panels carrying singularities: those outside the `passive` components.
 std::vector<char> ActiveFlags(const Panels& panels, const std::vector<std::string>& passive);
 
