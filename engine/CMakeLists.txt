@@ -24,6 +24,7 @@ add_library(hypan_engine STATIC
   src/unsteady_linear.cpp
   src/unsteady_loads.cpp
   src/equivalent_mach.cpp
+  src/shock_expansion.cpp
   src/unified_model.cpp
 )
 add_library(hypan::engine ALIAS hypan_engine)

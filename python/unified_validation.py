@@ -8,12 +8,16 @@
   with model = "linear"), paper Figs. 9-10 and 12-13;
 - jobs/ogive-cylinder-fineness-unified.toml: CN_alpha and x_cp against afterbody fineness at M 3,
   4.24 and 5.05 (Fig. 11), with the linear model at M 3;
+- the CKEM nose at zero incidence (M 3, 4, 6, 10): its steady pressure and axial force by the two
+  forms of the steady correction (steady_euler = "cone", "shock-expansion") against the exact
+  axisymmetric Euler solution (python/axisymmetric_euler.py);
 - jobs/ckem-bent-nose.toml, jobs/ckem-undeflected.toml: CL, CD, Ch against CFL3D (Table 2) and Cp along the windward and
   leeward meridians of Table 1's five conditions (Figs. 3-7).
 Writes PNG plots and unified.md (tables with the deviations) in --out.
 """
 import argparse
 import json
+import math
 import os
 import subprocess
 import sys
@@ -23,6 +27,9 @@ from pathlib import Path
 
 os.environ.setdefault("MPLBACKEND", "Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import axisymmetric_euler  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -177,6 +184,74 @@ def meridians(vtp, field):
     return out
 
 
+NOSE_JOB = """[body]
+kind = "bent-nose"
+nose_length = 7.0
+diameter = 1.75
+cylinder_length = 2.0
+nose_deflection_deg = 0.0
+axial_panels = 120
+circumferential_panels = 48
+symmetry = "half"
+[flow]
+mach = {mach}
+alpha_deg = [0.0]
+[reference]
+area = 2.405
+length = 40.25
+[method]
+model = "unified"
+steady_euler = "{form}"
+"""
+
+
+def ogive_nose(hypan, out, tmp, md):
+    """The CKEM nose at zero incidence: both steady forms against the axisymmetric Euler solution."""
+    md += ["### CKEM nose at zero incidence against exact Euler (steady pressure)", "",
+           "Tangent ogive 7 in long, 1.75 in diameter (tip 14.25 deg), 120 x 48 half body with a 2 in cylinder; "
+           "nose axial force on the base area against the space-marching axisymmetric Euler solution "
+           "(`python/axisymmetric_euler.py`, two grids extrapolated; its 14.25 deg cone reproduces Taylor-Maccoll "
+           "within 0.05 %). K = M tan(14.25 deg) is the hypersonic similarity parameter.", "",
+           "| M | K | CA Euler | steady_euler = \"cone\" (paper) | \"shock-expansion\" |", "|---|---|---|---|---|"]
+    devs, curves = {}, {}
+    for mach in (3.0, 4.0, 6.0, 10.0):
+        euler, _, wall = axisymmetric_euler.nose_axial_force(mach, 7.0, 1.75)
+        row = []
+        for form in ("cone", "shock-expansion"):
+            job = Path(tmp) / f"nose-{mach:g}-{form}.toml"
+            job.write_text(NOSE_JOB.format(mach=mach, form=form))
+            vtp = Path(tmp) / f"nose-{mach:g}-{form}.vtp"
+            ca = run_job(hypan, job, "--cp", str(vtp))["cases"][0]["CA"]
+            row.append((ca, pct(ca, euler)))
+            if mach == 6.0:
+                curves[form] = meridians(vtp, "Cp M=6 alpha=0 beta=0")["lower"]
+        if mach == 6.0:
+            curves["euler"] = wall
+        devs[mach] = row[1][1]
+        md.append(f"| {mach:g} | {mach * 0.2540:.2f} | {euler:.5f} | {row[0][0]:.5f} ({row[0][1]:+.1f} %) | "
+                  f"{row[1][0]:.5f} ({row[1][1]:+.1f} %) |")
+    fig, ax = plt.subplots(figsize=(7, 4))
+    ax.plot(curves["euler"][0], curves["euler"][1], "k-", label="exact Euler (axisymmetric marching)")
+    for form, style in (("cone", "b."), ("shock-expansion", "r.")):
+        pts = [q for q in curves[form] if q[0] <= 7.0]
+        ax.plot([x for x, _ in pts], [p for _, p in pts], style, ms=3, label=f'hypan unified, steady_euler = "{form}"')
+    ax.set_xlabel("x [in]")
+    ax.set_ylabel("Cp")
+    ax.set_title("CKEM nose, M 6, zero incidence")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "unified_ogive_nose_cp.png", dpi=110)
+    plt.close(fig)
+    md += ["", "The tangent cones of the paper's form keep each panel's cone pressure plus the linear chain's own "
+           "interaction, which at these K is small: about +6 % everywhere. Shock-expansion (Prandtl-Meyer along the "
+           "generators from the tip's exact cone, replacing the chain's zero-incidence pressure) follows the Euler "
+           "expansion where K >= 1.5 and over-expands below K = 1, where the waves reflected from the shock "
+           "(neglected by the method) matter. The CKEM jobs (M 6, K = 1.52) use shock-expansion; the default stays "
+           "the paper's form.", "", "![CKEM nose Cp](unified_ogive_nose_cp.png)", ""]
+    return devs
+
+
 def ckem(hypan, out, tmp, md):
     vtp = {0.0: Path(tmp) / "ckem0.vtp", 2.0: Path(tmp) / "ckem2.vtp"}
     cases = {0.0: run_job(hypan, ROOT / "jobs" / "ckem-undeflected.toml", "--cp", str(vtp[0.0]))["cases"],
@@ -200,6 +275,18 @@ def ckem(hypan, out, tmp, md):
                   f"{cfd[2]:.4f} | {paper[2]:.4f} | {c['CD']:.4f} ({dd:+.1f} %) | {cfd[3]:.2e} | {paper[3]:.2e} | "
                   f"{c['Ch']:.2e}{'' if dh != dh else f' ({dh:+.1f} %)'} | {c['Cm']:.4f} |")
     md.append("")
+    # CFL3D's drag at the same body attitude with the nose turned by 2 deg: the nose's drag rises
+    # with its incidence (its normal force tilts back, CN sin(alpha) > 0), so CD(-2, -2) - CD(-2, 0)
+    # must be positive; the table has it negative, by more than a 7 % band on both can absorb.
+    cfd = {(a, d): c for a, d, c, _ in TABLE2}
+    d_cfd = cfd[(-2.0, 0.0)][2] - cfd[(-2.0, 2.0)][2]
+    d_hyp = case(-2.0, 0.0)["CD"] - case(-2.0, 2.0)["CD"]
+    ca_implied = (cfd[(-2.0, 0.0)][2] + cfd[(-2.0, 0.0)][0] * math.sin(math.radians(2.0))) / math.cos(math.radians(2.0))
+    md += [f"CFL3D's CD is not consistent with itself at the 7 % level: at body alpha -2 deg, turning the nose from "
+           f"0 to -2 deg changes CD by {d_cfd:+.4f} (hypan {d_hyp:+.4f}). A pitched nose's drag grows (its normal force "
+           f"tilts back by its incidence), so no solution is within 7 % of both values. CFL3D's undeflected row implies "
+           f"an axial force of {ca_implied:.4f} at 2 deg, below the exact zero-incidence nose alone (0.0469, Euler, "
+           f"above). CD is therefore reported and not guarded.", ""]
     fig, axes = plt.subplots(1, 5, figsize=(22, 4), sharey=True)
     for ax, (alpha, defl, figure) in zip(axes, TABLE1):
         m = meridians(vtp[defl], f"Cp M=6 alpha={alpha:g} beta=0")
@@ -237,6 +324,7 @@ def main():
         body = []
         summary = cones(a.hypan, out, tmp, body)
         ogive(a.hypan, out, tmp, body)
+        nose = ogive_nose(a.hypan, out, tmp, body)
         devs = ckem(a.hypan, out, tmp, body)
     md += ["## Summary", "", "| case | quantity | worst deviation from the reference | target |", "|---|---|---|---|"]
     for sigma, w in summary:
@@ -247,7 +335,8 @@ def main():
                   f"{'n/a (CFL3D ~ 0)' if dh != dh else f'{dh:+.1f} %'} | 7 % |")
     md += [""] + body
     (out / "unified.md").write_text("\n".join(md) + "\n")
-    # The guards: the issue's targets where they are met (CKEM CD is reported, not guarded).
+    # The guards: the issue's targets where they are met (CKEM CD is reported, not guarded), and the
+    # shock-expansion nose within 5 % of exact Euler where the CKEM jobs use it (K >= 1.5).
     failed = [f"{s} deg cone CN_alpha {w[0]:.2f} %" for s, w in summary if w[0] > 3.0]
     failed += [f"{s} deg cone damping {max(w[1], w[2]):.2f} %" for s, w in summary if max(w[1], w[2]) > 10.0]
     for alpha, defl, dl, dd, dh in devs:
@@ -255,6 +344,8 @@ def main():
             failed.append(f"CKEM ({alpha:g}, {alpha + defl:g}) CL {dl:+.1f} %")
         if dh == dh and abs(dh) > 7.0:
             failed.append(f"CKEM ({alpha:g}, {alpha + defl:g}) Ch {dh:+.1f} %")
+    failed += [f"CKEM nose shock-expansion CA at M {m:g} {d:+.1f} % from Euler" for m, d in nose.items()
+               if m >= 6 and abs(d) > 5.0]
     if failed:
         sys.exit(f"report in {out}; outside the targets: {'; '.join(failed)}")
     print(f"wrote {out / 'unified.md'}")

@@ -28,7 +28,7 @@ const std::map<std::string, std::vector<std::string>>& ValidKeys() {
       {"reference", {"area", "length", "moment_center"}},
       {"method",
        {"model", "pressure", "base_pressure", "harmonic_tolerance", "harmonic_max_level", "equivalent_mach",
-        "k_mapping", "rotationality", "min_cone_angle_deg", "compressibility_axis", "planar_quads"}},
+        "k_mapping", "rotationality", "min_cone_angle_deg", "steady_euler", "compressibility_axis", "planar_quads"}},
       {"motion", {"pivot", "rigid", "modes", "rate_normalization"}},
       {"output", {"cp", "store_cp"}},
   };
@@ -504,6 +504,7 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
       }
     }
     choice("k_mapping", {"equivalent", "physical"}, job.method.k_mapping);
+    choice("steady_euler", {"shock-expansion", "cone"}, job.method.steady_euler);
     if (const auto* n = method->get("compressibility_axis")) {
       if (n->is_array()) {
         job.method.compressibility_direction = Triple(r, *n, "compressibility_axis");
@@ -530,7 +531,7 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
         r.Fail(n->source(), "'min_cone_angle_deg' must be in [0, 45)");
     }
     if (job.method.model != "unified")
-      for (const char* key : {"equivalent_mach", "k_mapping", "rotationality", "min_cone_angle_deg"})
+      for (const char* key : {"equivalent_mach", "k_mapping", "rotationality", "min_cone_angle_deg", "steady_euler"})
         if (const auto* n = method->get(key))
           r.Fail(n->source(), fmt::format("'{}' applies to model = \"unified\" only", key));
   }

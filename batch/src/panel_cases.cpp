@@ -77,6 +77,7 @@ engine::UnifiedOptions UnifiedOptionsOf(const MethodSpec& m) {
   o.physical_time_terms = m.k_mapping == "physical";
   o.correction = m.rotationality;
   o.min_half_angle = m.min_cone_angle_deg * kDeg;
+  o.shock_expansion = m.steady_euler == "shock-expansion";
   return o;
 }
 

@@ -270,6 +270,7 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
                {"job_text", job.text},
                {"model", job.method.model},
                {"compressibility_axis", job.method.compressibility_axis},
+               {"steady_euler", job.method.steady_euler},
                {"start_time", started},
                {"end_time", Now()},
                {"host", host},

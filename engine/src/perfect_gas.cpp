@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "hypan/kernels/roots.h"
 
@@ -16,6 +17,28 @@ double SpeedOverVmax(double mach, double gamma) {
 double MachFromSpeedOverVmax(double speed_vmax, double gamma) {
   const double v2 = speed_vmax * speed_vmax;
   return std::sqrt(2.0 / (gamma - 1.0) * v2 / (1.0 - v2));
+}
+
+double IsentropicPressureRatio(double mach, double gamma) {
+  return std::pow(1.0 + 0.5 * (gamma - 1.0) * mach * mach, -gamma / (gamma - 1.0));
+}
+
+double PrandtlMeyerAngle(double mach, double gamma) {
+  if (!(mach > 1)) return 0;
+  const double b = std::sqrt(mach * mach - 1.0), c = std::sqrt((gamma + 1.0) / (gamma - 1.0));
+  return c * std::atan(b / c) - std::atan(b);
+}
+
+double MachFromPrandtlMeyer(double nu, double gamma) {
+  const double nu_max = 0.5 * std::numbers::pi * (std::sqrt((gamma + 1.0) / (gamma - 1.0)) - 1.0);
+  if (!(nu > 0)) return 1.0;
+  if (!(nu < nu_max)) return std::numeric_limits<double>::infinity();
+  // ν grows monotonically in M; bracket by doubling, then Brent.
+  double hi = 2.0;
+  while (PrandtlMeyerAngle(hi, gamma) < nu && hi < 1e8) hi *= 2;
+  const kernels::RootResult r =
+      kernels::FindRoot([&](double m) { return PrandtlMeyerAngle(m, gamma) - nu; }, 1.0, hi, 1e-13);
+  return r.ok ? r.x : std::numeric_limits<double>::infinity();
 }
 
 ObliqueShock SolveObliqueShock(double mach, double beta, double gamma) {

@@ -44,7 +44,8 @@ SteadyLinearModel::SteadyLinearModel(const Panels& panels, double mach, const St
   {
     const DiagonalCorrection& c = options.correction;
     const std::size_t n = panels.count;
-    if (!c.empty() && (c.cp0.size() != n || c.incidence.size() != n || (!c.rate.empty() && c.rate.size() != n)))
+    if (!c.empty() && (c.cp0.size() != n || c.incidence.size() != n || (!c.rate.empty() && c.rate.size() != n) ||
+                       (!c.replaces_thickness.empty() && c.replaces_thickness.size() != n)))
       throw InputError("correction", fmt::format("a diagonal correction for {} panels on {} panels",
                                                  c.incidence.size(), n));
   }
@@ -194,7 +195,13 @@ SteadySurfaceFlow SteadyLinearModel::SolveDirection(const FlowDirection& d, doub
     const DiagonalCorrection& c = options_.correction;
     if (!c.empty()) {
       const Eigen::Vector3d nrm = p.Normal(i);
-      f.cp[i] += c.cp0[i] - c.incidence[i] * nrm.dot(a);
+      f.cp[i] += c.cp0[i];
+      if (!c.replaces_thickness.empty() && c.replaces_thickness[i]) {
+        const Eigen::Vector3d& v0 = velocity_[0][i];
+        f.cp[i] -= kernels::PressureCoefficientGradient(options_.pressure, v0.x(), v0.y(), v0.z(), PanelMach(i),
+                                                        options_.gamma).value.cp;
+      }
+      f.cp[i] -= c.incidence[i] * nrm.dot(a);
       f.cp_alpha[i] -= c.incidence[i] * nrm.dot(a_alpha);
       f.cp_beta[i] -= c.incidence[i] * nrm.dot(a_beta);
     }

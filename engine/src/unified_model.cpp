@@ -12,6 +12,7 @@
 #include "hypan/engine/errors.h"
 #include "hypan/engine/loads.h"
 #include "hypan/engine/motion.h"
+#include "hypan/engine/shock_expansion.h"
 #include "hypan/engine/unsteady_loads.h"
 #include "hypan/kernels/cubic_interpolation.h"
 #include "hypan/kernels/pressure_rules.h"
@@ -176,8 +177,29 @@ UnifiedSetup PrepareUnified(const Panels& p, double mach, double ref_length, con
                                               s.unsteady, o.reference_axial_panels, o.reference_circumferential_panels);
   }
 
+  // The steady Euler pressures: along shock-expansion chains, or each panel's own cone.
+  std::vector<double> euler_cp(p.count, 0);
+  std::vector<char> replaced(p.count, 0);  // on a chain from an apex: Cp_E replaces the chain's
+  if (o.shock_expansion) {
+    std::vector<double> sigma(p.count, 0);
+    for (std::size_t i = 0; i < p.count; ++i) sigma[i] = s.cones[i].half_angle;
+    const ShockExpansion se = ShockExpansionPressures(p, sigma, table, mach, base.gamma);
+    s.expansion_chains = se.chain_starts;
+    for (std::size_t i = 0; i < p.count; ++i) {
+      if (!(s.cones[i].half_angle > 0)) continue;
+      // A chain that starts behind other panels (a compression after a cylinder) is a local
+      // cone on a body whose upstream interaction the chain resolves: the paper's additive form.
+      replaced[i] = se.from_apex[i];
+      euler_cp[i] = se.from_apex[i] ? se.cp[i] : table.Lookup(mach, s.cones[i].half_angle).cp;
+    }
+  } else {
+    for (std::size_t i = 0; i < p.count; ++i)
+      if (s.cones[i].half_angle > 0) euler_cp[i] = table.Lookup(mach, s.cones[i].half_angle).cp;
+  }
+
   DiagonalCorrection& dc = s.steady.correction;
   dc.cp0.assign(p.count, 0);
+  if (o.shock_expansion) dc.replaces_thickness = replaced;
   dc.incidence.assign(p.count, 0);
   if (with_rates) dc.rate.assign(p.count, 0);
   for (std::size_t i = 0; i < p.count; ++i) {
@@ -187,7 +209,9 @@ UnifiedSetup PrepareUnified(const Panels& p, double mach, double ref_length, con
     const ConeTableEntry e = table.Lookup(mach, sg);
     const ChainCone lin = LinearChainCone(panel_mach.empty() ? me : local_mach(sg), sg, s.steady);
     const double dA = e.cp_alpha - lin.cp_alpha;
-    dc.cp0[i] = e.cp - lin.cp;
+    // On a shock-expansion chain from an apex the panel's zero-incidence Cp is the Euler value
+    // itself: the chain's own thickness interaction is in the shock-expansion already.
+    dc.cp0[i] = replaced[i] ? euler_cp[i] : euler_cp[i] - lin.cp;
     dc.incidence[i] = dA / cs;
     if (with_rates) {
       const double lin_damping = axis.count == 1 ? chain_damping[0] : kernels::InterpolateCubic(axis, chain_damping, sg);

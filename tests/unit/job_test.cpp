@@ -221,6 +221,15 @@ TEST(Job, CompressibilityAxisKey) {
             std::string::npos);
 }
 
+TEST(Job, SteadyEulerKey) {
+  const std::string head = "[body]\nhalf_angle_deg = 5\n[flow]\nmach = 6\n[method]\n";
+  EXPECT_EQ(ParseJobText(head + "model = \"unified\"\n", "job.toml").method.steady_euler, "cone");
+  EXPECT_EQ(ParseJobText(head + "model = \"unified\"\nsteady_euler = \"shock-expansion\"\n", "job.toml").method.steady_euler,
+            "shock-expansion");
+  EXPECT_NE(ErrorOf(head + "model = \"unified\"\nsteady_euler = \"newtonian\"\n").find("job.toml:7"), std::string::npos);
+  EXPECT_NE(ErrorOf(head + "steady_euler = \"cone\"\n").find("unified"), std::string::npos);
+}
+
 TEST(Job, MissingFileIsAJobError) { EXPECT_THROW(ParseJobFile("/nonexistent/job.toml"), JobError); }
 
 }  // namespace

@@ -48,5 +48,18 @@ TEST(PerfectGas, SpeedMachRoundTrip) {
   for (double M : {0.5, 1.0, 3.0, 20.0}) EXPECT_NEAR(MachFromSpeedOverVmax(SpeedOverVmax(M, 1.4), 1.4), M, 1e-12 * M);
 }
 
+// Prandtl-Meyer function against the tables (NACA 1135, γ = 1.4: ν(2) = 26.380°, ν(3) = 49.757°,
+// ν_max = 90°(√6 - 1) = 130.45°), and its inverse.
+TEST(PerfectGas, PrandtlMeyerFunctionAndInverse) {
+  EXPECT_EQ(PrandtlMeyerAngle(1.0, 1.4), 0.0);
+  EXPECT_NEAR(PrandtlMeyerAngle(2.0, 1.4) / kDeg, 26.380, 1e-3);
+  EXPECT_NEAR(PrandtlMeyerAngle(3.0, 1.4) / kDeg, 49.757, 1e-3);
+  for (double M : {1.01, 1.5, 4.0, 12.0, 60.0})
+    EXPECT_NEAR(MachFromPrandtlMeyer(PrandtlMeyerAngle(M, 1.4), 1.4), M, 1e-9 * M);
+  EXPECT_EQ(MachFromPrandtlMeyer(-0.1, 1.4), 1.0);  // compressed past sonic: held at M = 1
+  EXPECT_TRUE(std::isinf(MachFromPrandtlMeyer(130.46 * kDeg, 1.4)));  // beyond ν_max: the vacuum
+  EXPECT_NEAR(IsentropicPressureRatio(2.0, 1.4), 0.12780, 1e-5);
+}
+
 }  // namespace
 }  // namespace hypan::engine

@@ -282,5 +282,49 @@ TEST(UnifiedModel, PhysicalTimeTermsOption) {
   EXPECT_NEAR(UnifiedCone(p, 20, 20, true, 0, physical).damping / exact, 1.0, 0.03);
 }
 
+// The steady pressure of a tangent-ogive nose at zero incidence (the CKEM nose: 7 in, 1.75 in
+// diameter, 14.25 deg tip; 120 x 48 half body with a 2 in cylinder) against the exact Euler
+// solution of the axisymmetric flow (python/axisymmetric_euler.py: space-marching finite volume,
+// 150 and 300 cells across the shock layer, Richardson-extrapolated; on the 14.25 deg cone it
+// reproduces Taylor-Maccoll within 0.05 %): nose CA 0.046934 at M 6 and 0.042773 at M 10.
+// Measured: shock-expansion -4.0 % and -3.1 %, the paper's tangent-cone form +6.1 % and +6.8 %
+// (docs/unified-model.md, "Steady pressure"; at M 3 and 4, K = M tan δ < 1, shock-expansion is
+// -20 % and -10 % and not the default). Guards: within 5 %, and closer than the cone form. On a
+// cone both forms give the same incidence derivative and shock-expansion the exact cone's Cp.
+TEST(UnifiedModel, ShockExpansionOgiveNoseFollowsAxisymmetricEuler) {
+  const Panels p = MakePanels(MakeBody(testing_support::BentNose(7.0, 1.75, 2.0, 0.0, 120, 48, true)));
+  const LoadReference ref{std::numbers::pi * 0.875 * 0.875, 40.25, Eigen::Vector3d::Zero()};
+  const std::vector<bool> include = ForebodyComponents(p, false);
+  auto nose_ca = [&](double mach, bool shock_expansion) {
+    UnifiedOptions o;
+    o.shock_expansion = shock_expansion;
+    const UnifiedSetup u = PrepareUnified(p, mach, 40.25, {}, {}, o, false);
+    if (shock_expansion) EXPECT_GT(u.expansion_chains, 0u);
+    return IntegrateLoads(p, SteadyLinearModel(p, u.equivalent.mach, u.steady).Solve(0, 0).cp, ref, include).CA;
+  };
+  for (const auto& [mach, euler] : {std::pair{6.0, 0.046934}, std::pair{10.0, 0.042773}}) {
+    const double se = nose_ca(mach, true) / euler - 1, cone = nose_ca(mach, false) / euler - 1;
+    std::printf("  M %g: nose CA / Euler - 1: shock-expansion %+.4f, cone %+.4f\n", mach, se, cone);
+    EXPECT_LT(std::abs(se), 0.05) << mach;
+    EXPECT_LT(std::abs(se), std::abs(cone)) << mach;
+  }
+
+  const Panels c = MakePanels(MakeBody(testing_support::Cone(15, 12, 16, true)));
+  UnifiedOptions se, cone;
+  se.shock_expansion = true;
+  const UnifiedSetup us = PrepareUnified(c, 6.0, 1.0, {}, {}, se, false);
+  const UnifiedSetup uc = PrepareUnified(c, 6.0, 1.0, {}, {}, cone, false);
+  const SteadySurfaceFlow fs = SteadyLinearModel(c, us.equivalent.mach, us.steady).Solve(0, 0);
+  const SteadySurfaceFlow fc = SteadyLinearModel(c, uc.equivalent.mach, uc.steady).Solve(0, 0);
+  ConeQuery q;
+  q.mach = 6.0;
+  for (std::size_t i = 0; i < c.count; ++i) {
+    if (us.cones[i].half_angle == 0) continue;
+    EXPECT_NEAR(fs.cp_alpha[i], fc.cp_alpha[i], 1e-12) << i;
+    q.half_angle = us.cones[i].half_angle;
+    EXPECT_NEAR(fs.cp[i], SolveConeTheory(q).zero.cp, 2e-4) << i;  // the table's interpolation
+  }
+}
+
 }  // namespace
 }  // namespace hypan::engine

@@ -66,12 +66,15 @@ struct MethodSpec {
   // model = "unified" (docs/unified-model.md): the equivalent Mach number ("shock": 1/sin of the
   // apex cone's shock angle; "surface": the Mach number on that cone; or a number), the Mach
   // number of the harmonic time terms ("equivalent": M_e; "physical": M∞), the rotationality
-  // correction on or off, and the smallest local cone it corrects.
+  // correction on or off, the smallest local cone it corrects, and the Euler side of the steady
+  // pressure correction ("shock-expansion": Prandtl–Meyer along chains of compression panels from
+  // their first panel's cone; "cone": every panel's own tangent cone, as the paper).
   std::string equivalent_mach = "local";
   double equivalent_mach_value = 0;  // > 1 when equivalent_mach was a number
   std::string k_mapping = "equivalent";
   bool rotationality = true;
   double min_cone_angle_deg = 0.5;
+  std::string steady_euler = "cone";
 };
 
 // The harmonic problem ([motion]; docs/unsteady-linear.md). Active when any k > 0 or [motion]

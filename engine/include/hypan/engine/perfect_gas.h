@@ -10,6 +10,14 @@ double MachAngle(double mach);
 double SpeedOverVmax(double mach, double gamma);
 double MachFromSpeedOverVmax(double speed_vmax, double gamma);
 
+// Isentropic static-to-total pressure ratio p/p0 at a Mach number.
+double IsentropicPressureRatio(double mach, double gamma);
+
+// Prandtl–Meyer function ν(M) [rad] (0 at M = 1) and its inverse for 0 <= ν < ν_max =
+// (π/2)(sqrt((γ+1)/(γ-1)) - 1); ν at or beyond ν_max returns +inf (the vacuum), ν <= 0 returns 1.
+double PrandtlMeyerAngle(double mach, double gamma);
+double MachFromPrandtlMeyer(double nu, double gamma);
+
 // Oblique shock of wave angle `beta` in a stream of Mach `mach`.
 struct ObliqueShock {
   double deflection = 0;       // flow turning angle theta [rad]

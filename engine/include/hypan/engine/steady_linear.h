@@ -31,9 +31,12 @@ namespace hypan::engine {
 //   steady   Cp_i += cp0_i + incidence_i ε_i
 //   motion   Cp₁_i += incidence_i ε₁_i + ik rate_i n_i·D_V̂h
 // then Cp >= -2/(γ vacuum_mach²) (the vacuum of the physical free stream; 0: the model's Mach).
-// Empty vectors: no correction.
+// Where replaces_thickness[i] is set, cp0_i is panel i's whole zero-incidence pressure: the chain's
+// own Cp of the thickness solution (V̂ = x̂) is subtracted first, so only the chain's response to
+// incidence is kept on that panel. Empty vectors: no correction (replaces_thickness: none).
 struct DiagonalCorrection {
   std::vector<double> cp0, incidence, rate;
+  std::vector<char> replaces_thickness;
   double vacuum_mach = 0;
   bool empty() const { return incidence.empty(); }
 };

@@ -10,6 +10,7 @@
 // cone), its axial distance x̄_i = r_i / tan σ_i from that cone's apex (r_i: the centroid's distance
 // from the x axis), and the local incidence change ε_i (DiagonalCorrection):
 //   ΔCp_i  = [Cp_E(M∞, σ) - Cp_lin(M_e, σ)] + ΔA ε_i                       (steady)
+// (Cp_E: the shock-expansion pressure along the panel's chain, shock_expansion.h, or its cone's)
 //   ΔCp₁_i = ΔA ε₁_i + ik (x̄_i/L) (ΔC - ΔA/cos²σ) n_i·D_V̂h / cos σ          (a motion)
 //   ΔA = dCp/dα_E(M∞, σ) - dCp/dα_lin(M_e, σ) = 2 tan σ ΔCN_α                (Eqs. 21-22)
 //   ΔC = 3 tan σ [(CN_q + CN_α̇)_E(M∞, σ) - (CN_q + CN_α̇)_lin(M_e, σ)]        (about the apex, Eq. 23)
@@ -39,6 +40,10 @@ struct UnifiedOptions {
   // M∞²/β_e² and changes sign, docs/unified-model.md).
   bool physical_time_terms = false;
   bool correction = true;           // the rotationality correction (false: the plain M_e chain)
+  // The Euler side of the steady pressure correction: true (steady_euler = "shock-expansion"),
+  // each chain of compression panels from its first panel's exact cone by Prandtl–Meyer along
+  // the chain (shock_expansion.h); false ("cone"): every panel's own tangent cone, as the paper.
+  bool shock_expansion = false;
   double min_half_angle = 0.5 * 3.14159265358979323846 / 180;  // local cones below: no correction
   int table_nodes = 96;             // Euler cone table nodes in σ/σ_det (one Mach number)
   // The reference cone of the rate term's linear value: panels along and around (half body).
@@ -63,6 +68,7 @@ struct UnifiedSetup {
   UnsteadyLinearOptions unsteady;
   std::vector<LocalCone> cones;
   std::size_t corrected_panels = 0, clamped_panels = 0;
+  std::size_t expansion_chains = 0;  // shock-expansion chains (their first panels); 0 with "cone"
   bool rates = false;  // the rate term was computed
   std::string warning;  // clamped local cones, for the case's message; empty if none
 };
