@@ -21,7 +21,7 @@ using namespace hypan::engine;
 
 Panels Ogive() { return MakePanels(MakeBody(hypan::testing_support::BenchmarkOgiveCylinder())); }
 
-// Arg: 0 linear, 1 unified.
+// Arg: 0 linear, 1 unified, 2 unified with receiver Mach numbers (influence_mach = "receiver").
 void BM_UnifiedSteadyCase(benchmark::State& state) {
   const Panels p = Ogive();
   const LoadReference ref{0.785, 10.0, Eigen::Vector3d::Zero()};
@@ -30,7 +30,9 @@ void BM_UnifiedSteadyCase(benchmark::State& state) {
     double mach = 3.0;
     SteadyLinearOptions o;
     if (state.range(0)) {
-      const UnifiedSetup u = PrepareUnified(p, 3.0, 10.0, {}, {}, {}, false);
+      UnifiedOptions uo;
+      uo.receiver_mach = state.range(0) == 2;
+      const UnifiedSetup u = PrepareUnified(p, 3.0, 10.0, {}, {}, uo, false);
       mach = u.equivalent.mach;
       o = u.steady;
     }
@@ -41,7 +43,7 @@ void BM_UnifiedSteadyCase(benchmark::State& state) {
   }
   state.counters["panels"] = static_cast<double>(p.count);
 }
-BENCHMARK(BM_UnifiedSteadyCase)->ArgName("unified")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
+BENCHMARK(BM_UnifiedSteadyCase)->ArgName("unified")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()->UseRealTime();
 
 // Arg: with the rate term.

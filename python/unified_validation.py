@@ -282,6 +282,21 @@ def ckem(hypan, out, tmp, md):
     d_cfd = cfd[(-2.0, 0.0)][2] - cfd[(-2.0, 2.0)][2]
     d_hyp = case(-2.0, 0.0)["CD"] - case(-2.0, 2.0)["CD"]
     ca_implied = (cfd[(-2.0, 0.0)][2] + cfd[(-2.0, 0.0)][0] * math.sin(math.radians(2.0))) / math.cos(math.radians(2.0))
+    # The same jobs with receiver Mach numbers (influence_mach = "receiver"; [method] is their last table).
+    receiver = {}
+    for defl, name in ((0.0, "ckem-undeflected"), (2.0, "ckem-bent-nose")):
+        job = Path(tmp) / f"{name}-receiver.toml"
+        job.write_text((ROOT / "jobs" / f"{name}.toml").read_text() + '\ninfluence_mach = "receiver"\n')
+        for c in run_job(hypan, job)["cases"]:
+            receiver[(c["alpha_deg"], defl)] = c
+    md += ["With receiver Mach numbers (`influence_mach = \"receiver\"`, docs/unified-model.md), reported, not guarded:", "",
+           "| body alpha | nose alpha | CL | CD | Ch |", "|---|---|---|---|---|"]
+    for alpha, defl, cfd, _ in TABLE2:
+        c = receiver[(alpha, defl)]
+        ch = f"{c['Ch']:.2e}" + (f" ({pct(c['Ch'], cfd[3]):+.1f} %)" if abs(cfd[3]) > 1e-4 else "")
+        md.append(f"| {alpha:g} | {alpha + defl:g} | {c['CL']:.4f} ({pct(c['CL'], cfd[0]):+.1f} %) | "
+                  f"{c['CD']:.4f} ({pct(c['CD'], cfd[2]):+.1f} %) | {ch} |")
+    md.append("")
     md += [f"CFL3D's CD is not consistent with itself at the 7 % level: at body alpha -2 deg, turning the nose from "
            f"0 to -2 deg changes CD by {d_cfd:+.4f} (hypan {d_hyp:+.4f}). A pitched nose's drag grows (its normal force "
            f"tilts back by its incidence), so no solution is within 7 % of both values. CFL3D's undeflected row implies "

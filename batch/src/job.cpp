@@ -28,7 +28,7 @@ const std::map<std::string, std::vector<std::string>>& ValidKeys() {
       {"reference", {"area", "length", "moment_center"}},
       {"method",
        {"model", "pressure", "base_pressure", "harmonic_tolerance", "harmonic_max_level", "equivalent_mach",
-        "k_mapping", "rotationality", "min_cone_angle_deg", "steady_euler", "compressibility_axis", "planar_quads"}},
+        "k_mapping", "rotationality", "min_cone_angle_deg", "steady_euler", "influence_mach", "compressibility_axis", "planar_quads"}},
       {"motion", {"pivot", "rigid", "modes", "rate_normalization"}},
       {"output", {"cp", "store_cp"}},
   };
@@ -505,6 +505,7 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
     }
     choice("k_mapping", {"equivalent", "physical"}, job.method.k_mapping);
     choice("steady_euler", {"shock-expansion", "cone"}, job.method.steady_euler);
+    choice("influence_mach", {"source", "receiver"}, job.method.influence_mach);
     if (const auto* n = method->get("compressibility_axis")) {
       if (n->is_array()) {
         job.method.compressibility_direction = Triple(r, *n, "compressibility_axis");
@@ -531,7 +532,7 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
         r.Fail(n->source(), "'min_cone_angle_deg' must be in [0, 45)");
     }
     if (job.method.model != "unified")
-      for (const char* key : {"equivalent_mach", "k_mapping", "rotationality", "min_cone_angle_deg", "steady_euler"})
+      for (const char* key : {"equivalent_mach", "k_mapping", "rotationality", "min_cone_angle_deg", "steady_euler", "influence_mach"})
         if (const auto* n = method->get(key))
           r.Fail(n->source(), fmt::format("'{}' applies to model = \"unified\" only", key));
   }
@@ -593,6 +594,12 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
   if (purpose == JobPurpose::kRun && job.Unsteady() && job.method.compressibility_axis != "body")
     r.Fail(root["method"]["compressibility_axis"].node()->source(),
            "a compressibility axis other than \"body\" is steady only (k > 0 and [motion] need \"body\")");
+  if (purpose == JobPurpose::kRun && job.Unsteady() && job.method.influence_mach != "source")
+    r.Fail(root["method"]["influence_mach"].node()->source(),
+           "influence_mach = \"receiver\" is steady only (k > 0 and [motion] need \"source\")");
+  if (job.method.influence_mach != "source" && job.method.equivalent_mach != "local")
+    r.Fail(root["method"]["influence_mach"].node()->source(),
+           "influence_mach applies to equivalent_mach = \"local\" only (one Mach number has no choice)");
   if (const toml::table* output = root["output"].as_table()) {
     if (const auto* n = output->get("cp")) {
       const auto v = n->value<std::string>();

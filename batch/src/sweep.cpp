@@ -271,6 +271,7 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
                {"model", job.method.model},
                {"compressibility_axis", job.method.compressibility_axis},
                {"steady_euler", job.method.steady_euler},
+               {"influence_mach", job.method.influence_mach},
                {"start_time", started},
                {"end_time", Now()},
                {"host", host},

@@ -81,8 +81,9 @@ InfluencePattern BuildInfluencePattern(const Panels& p, std::span<const char> ac
 
 InfluenceMatrices AssembleSteadyInfluence(const Panels& p, std::span<const char> active, double mach,
                                           LinearBoundaryCondition bc, DodMethod method,
-                                          std::span<const double> panel_mach) {
+                                          std::span<const double> panel_mach, bool receiver_mach) {
   const PanelGeometry g = Prepare(p, active, mach, bc, panel_mach);
+  receiver_mach = receiver_mach && !panel_mach.empty();
   const std::size_t n = p.count;
 
   InfluencePattern pat = BuildInfluencePattern(p, active, mach, method);
@@ -128,7 +129,16 @@ InfluenceMatrices AssembleSteadyInfluence(const Panels& p, std::span<const char>
           slot.push_back(k);
         }
         grad.resize(3 * list.size());
-        kernels::SourceGradientBatch(set, list, at, grad, scratch);
+        if (receiver_mach) {
+          const double b = std::sqrt(panel_mach[i] * panel_mach[i] - 1);
+          for (std::size_t e = 0; e < list.size(); ++e) {
+            // VelocityAtMach is -∇H1/2π; the loop below applies that factor to ∇H1.
+            const Eigen::Vector3d v = VelocityAtMach(g, static_cast<std::size_t>(list[e]), at, b) / -kInv2Pi;
+            for (int c = 0; c < 3; ++c) grad[3 * e + c] = v[c];
+          }
+        } else {
+          kernels::SourceGradientBatch(set, list, at, grad, scratch);
+        }
         const double ys = mirror ? -1.0 : 1.0;  // the image's velocity is reflected back
         for (std::size_t e = 0; e < list.size(); ++e) {
           u[3 * slot[e]] -= kInv2Pi * grad[3 * e];

@@ -12,6 +12,7 @@
 
 #include "hypan/engine/errors.h"
 #include "hypan/engine/influence_assembly.h"
+#include "hypan/kernels/superinclined_influence.h"
 #include "hypan/kernels/supersonic_influence.h"
 
 namespace hypan::engine::influence {
@@ -65,6 +66,23 @@ inline Eigen::Vector3d Velocity(const PanelGeometry& g, std::size_t j, const Poi
   const auto& v = g.vertices[j];
   const kernels::SupersonicSourceGradient s = kernels::SourceGradient(g.frames[j], v[0], v[1], v[2], x, self ? 1 : 0);
   return -kInv2Pi * Eigen::Vector3d(s.grad.x, s.grad.y, s.grad.z);
+}
+
+// Velocity per unit source density of panel j at x (not on j) in a stream of Mach sqrt(1 + B²):
+// the subinclined kernel in a frame built for B, or the superinclined one.
+inline Eigen::Vector3d VelocityAtMach(const PanelGeometry& g, std::size_t j, const Point3& x, double B) {
+  const auto& v = g.vertices[j];
+  const kernels::SupersonicPanelFrame f = kernels::MakeSupersonicPanelFrame(v[0], v[1], v[2], B);
+  Point3 grad{0, 0, 0};
+  if (f.status == kernels::PanelInclination::kSubinclined) {
+    grad = kernels::SourceGradient(f, v[0], v[1], v[2], x, 0).grad;
+  } else {
+    const kernels::SuperinclinedInfluence s = kernels::SuperinclinedTriangleInfluence(v[0], v[1], v[2], x, B);
+    if (!s.valid)  // a source inclined exactly at the Mach angle: its own frame's value
+      return Velocity(g, j, x, false);
+    grad = s.grad;
+  }
+  return -kInv2Pi * Eigen::Vector3d(grad.x, grad.y, grad.z);
 }
 
 inline Point3 Mirror(const Point3& x) { return {x.x, -x.y, x.z}; }

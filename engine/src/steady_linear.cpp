@@ -89,7 +89,8 @@ SteadyLinearModel::SteadyLinearModel(const Panels& panels, double mach, const St
   }
 
   InfluenceMatrices m =
-      AssembleSteadyInfluence(p, active_, dod_mach_, options.boundary_condition, options.dod, options.panel_mach);
+      AssembleSteadyInfluence(p, active_, dod_mach_, options.boundary_condition, options.dod, options.panel_mach,
+                              options.receiver_mach);
   stats_.nonzeros = m.normalwash.Nonzeros();
   stats_.evaluations = m.evaluations;
   if (options.planar_quads) quads_ = FindPlanarQuads(p, active_);

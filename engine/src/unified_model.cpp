@@ -134,6 +134,7 @@ UnifiedSetup PrepareUnified(const Panels& p, double mach, double ref_length, con
 
   s.steady = base;
   s.steady.panel_mach = panel_mach;
+  s.steady.receiver_mach = o.receiver_mach && !panel_mach.empty();
   s.unsteady = unsteady_base;
   s.unsteady.time_mach = o.physical_time_terms ? mach : 0;
   s.steady.correction = {};

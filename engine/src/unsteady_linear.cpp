@@ -28,6 +28,8 @@ UnsteadyLinearModel::UnsteadyLinearModel(const SteadyLinearModel& steady, double
   if (!(ref_length > 0) || !std::isfinite(ref_length))
     throw InputError("reference.length", fmt::format("the reference length must be > 0 (got {})", ref_length));
   steady_options_ = steady.options();
+  if (steady_options_.receiver_mach && !steady_options_.panel_mach.empty())
+    throw InputError("influence_mach", "receiver Mach numbers (influence_mach = \"receiver\") are steady only");
   if (steady_options_.boundary_condition == LinearBoundaryCondition::kMassFlux)
     throw InputError("boundary_condition",
                      "the harmonic method supports exact tangency and radial velocity; the mass-flux form "

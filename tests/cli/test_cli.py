@@ -223,6 +223,7 @@ class Cli(unittest.TestCase):
                 self.assertAlmostEqual(float(t["mach_equivalent"][1]), rows[10.0]["mach_equivalent"], places=12)
                 self.assertEqual(f["meta"].attrs["model"], "unified")
                 self.assertEqual(f["meta"].attrs["steady_euler"], "cone")
+                self.assertEqual(f["meta"].attrs["influence_mach"], "source")
         p = run("run", self.write_job('[body]\nkind = "frustum"\nhalf_angle_deg = 10\nnose_radius_ratio = 0.5\n'
                                       'axial_panels = 6\ncircumferential_panels = 12\n'
                                       '[flow]\nmach = 4\n[method]\nmodel = "unified"\n'), "--json")

@@ -230,6 +230,17 @@ TEST(Job, SteadyEulerKey) {
   EXPECT_NE(ErrorOf(head + "steady_euler = \"cone\"\n").find("unified"), std::string::npos);
 }
 
+TEST(Job, InfluenceMachKey) {
+  const std::string head = "[body]\nhalf_angle_deg = 5\n[flow]\nmach = 3\n[method]\nmodel = \"unified\"\n";
+  EXPECT_EQ(ParseJobText(head, "job.toml").method.influence_mach, "source");
+  EXPECT_EQ(ParseJobText(head + "influence_mach = \"receiver\"\n", "job.toml").method.influence_mach, "receiver");
+  EXPECT_NE(ErrorOf(head + "influence_mach = \"pair\"\n").find("job.toml:7"), std::string::npos);
+  EXPECT_NE(ErrorOf(head + "influence_mach = \"receiver\"\nequivalent_mach = \"shock\"\n").find("local"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(head + "influence_mach = \"receiver\"\n[motion]\nrigid = [\"pitch\"]\n").find("steady only"),
+            std::string::npos);
+}
+
 TEST(Job, MissingFileIsAJobError) { EXPECT_THROW(ParseJobFile("/nonexistent/job.toml"), JobError); }
 
 }  // namespace

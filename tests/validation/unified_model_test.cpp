@@ -176,6 +176,43 @@ TEST(UnifiedModel, LocalEquivalentMachFollowsTheLinearModelOnAfterbodies) {
   EXPECT_LT(one, local - 0.05);
 }
 
+// The same body with each control point seeing every source at its own Mach number
+// (influence_mach = "receiver"): every row is then one wave operator, and the afterbody converges.
+// Measured CN_α on 72 x 16, 144 x 16, 72 x 32: receiver 3.1014, 3.0959, 3.0931 (0.955-0.956 of the
+// linear model's 3.245, 3.239, 3.237); source 2.823, 3.054, 3.222. Guards: the receiver values
+// within 1 % of each other and 0.93-0.98 of linear; on a cone (one Mach number) both are the same.
+TEST(UnifiedModel, ReceiverMachNumbersConvergeOnAfterbodies) {
+  const LoadReference ref{std::numbers::pi / 4, 1.0, Eigen::Vector3d::Zero()};
+  UnifiedOptions receiver;
+  receiver.receiver_mach = true;
+  std::vector<double> values;
+  for (const auto& [axial, around] : {std::pair{72, 16}, std::pair{144, 16}, std::pair{72, 32}}) {
+    BodySpec s = testing_support::OgiveCylinder(3.0, 1.0, 6.0);
+    s.axial_panels = axial;
+    s.circumferential_panels = around;
+    s.half_body = true;
+    const Panels p = MakePanels(MakeBody(s));
+    const std::vector<bool> include = ForebodyComponents(p, false);
+    const UnifiedSetup u = PrepareUnified(p, 2.9, 1.0, {}, {}, receiver, false);
+    EXPECT_TRUE(u.steady.receiver_mach);
+    const double cn = IntegrateLoads(p, SteadyLinearModel(p, u.equivalent.mach, u.steady).Solve(0, 0).cp_alpha, ref, include).CN;
+    const double linear = IntegrateLoads(p, SteadyLinearModel(p, 2.9).Solve(0, 0).cp_alpha, ref, include).CN;
+    std::printf("  %d x %d: CN_alpha receiver %.4f, linear %.4f\n", axial, around, cn, linear);
+    EXPECT_GT(cn / linear, 0.93);
+    EXPECT_LT(cn / linear, 0.98);
+    values.push_back(cn);
+  }
+  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  EXPECT_LT(*hi / *lo - 1, 0.01);
+
+  const Panels c = MakePanels(MakeBody(testing_support::Cone(10, 12, 16, true)));
+  EXPECT_NEAR(UnifiedCone(c, 10, 4.0, false, 0, receiver).cn_alpha, UnifiedCone(c, 10, 4.0, false).cn_alpha, 1e-9);
+  // Steady only: the harmonic kernel has no superinclined form.
+  const UnifiedSetup u = PrepareUnified(c, 4.0, 1.0, {}, {}, receiver, false);
+  const SteadyLinearModel m(c, u.equivalent.mach, u.steady);
+  EXPECT_THROW(UnsteadyLinearModel(m, 0.1, 1.0, u.unsteady), InputError);
+}
+
 // The chain's closed-form cone: with the classical BC and linear pressure it is cone_linear.h.
 TEST(UnifiedModel, ChainConeIsTheLinearConeForTheClassicalChoices) {
   SteadyLinearOptions o;
@@ -299,7 +336,9 @@ TEST(UnifiedModel, ShockExpansionOgiveNoseFollowsAxisymmetricEuler) {
     UnifiedOptions o;
     o.shock_expansion = shock_expansion;
     const UnifiedSetup u = PrepareUnified(p, mach, 40.25, {}, {}, o, false);
-    if (shock_expansion) EXPECT_GT(u.expansion_chains, 0u);
+    if (shock_expansion) {
+      EXPECT_GT(u.expansion_chains, 0u);
+    }
     return IntegrateLoads(p, SteadyLinearModel(p, u.equivalent.mach, u.steady).Solve(0, 0).cp, ref, include).CA;
   };
   for (const auto& [mach, euler] : {std::pair{6.0, 0.046934}, std::pair{10.0, 0.042773}}) {

@@ -75,6 +75,9 @@ struct MethodSpec {
   bool rotationality = true;
   double min_cone_angle_deg = 0.5;
   std::string steady_euler = "cone";
+  // With equivalent_mach = "local": the Mach number of each influence pair, the source's
+  // ("source") or the control point's ("receiver", steady only).
+  std::string influence_mach = "source";
 };
 
 // The harmonic problem ([motion]; docs/unsteady-linear.md). Active when any k > 0 or [motion]

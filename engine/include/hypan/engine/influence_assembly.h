@@ -48,9 +48,12 @@ InfluencePattern BuildInfluencePattern(const Panels& panels, std::span<const cha
 // `panel_mach` (optional): each source panel's own wave-operator Mach number (the unified model's
 // local equivalent Mach numbers); `mach` must then be their smallest, whose widest Mach cones give
 // the domain of dependence (a pair outside the source's own cone integrates to zero).
+// `receiver_mach`: row i sees every source at panel i's Mach number instead (each row one wave
+// operator, so equal strengths on both sides of an edge cancel there); a source that is
+// superinclined at that Mach number acts through the superinclined kernel. Scalar per pair.
 InfluenceMatrices AssembleSteadyInfluence(const Panels& panels, std::span<const char> active, double mach,
                                           LinearBoundaryCondition bc, DodMethod method = DodMethod::kEmbreeBvh,
-                                          std::span<const double> panel_mach = {});
+                                          std::span<const double> panel_mach = {}, bool receiver_mach = false);
 
 // The reference: every (point, panel) pair evaluated with the kernel, no domain of dependence.
 // Dense, for tests on small meshes.

@@ -57,6 +57,9 @@ struct SteadyLinearOptions {
   // model's local equivalent Mach numbers, docs/unified-model.md); empty: the model's Mach number
   // everywhere. The domain of dependence then follows the smallest (the widest Mach cones).
   std::vector<double> panel_mach;
+  // With panel_mach: row i sees every source at PanelMach(i) (influence_mach = "receiver") instead
+  // of at each source's own (AssembleSteadyInfluence). Steady only.
+  bool receiver_mach = false;
   // The two triangles of each planar quad carry one source strength (planar_quads.h): off only
   // to study the triangle-by-triangle discretisation.
   bool planar_quads = true;

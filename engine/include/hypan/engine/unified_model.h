@@ -44,6 +44,10 @@ struct UnifiedOptions {
   // each chain of compression panels from its first panel's exact cone by Prandtl–Meyer along
   // the chain (shock_expansion.h); false ("cone"): every panel's own tangent cone, as the paper.
   bool shock_expansion = false;
+  // With local Mach numbers: each control point sees every source at its own M_i
+  // (influence_mach = "receiver", SteadyLinearOptions::receiver_mach) instead of at the source's.
+  // Steady only.
+  bool receiver_mach = false;
   double min_half_angle = 0.5 * 3.14159265358979323846 / 180;  // local cones below: no correction
   int table_nodes = 96;             // Euler cone table nodes in σ/σ_det (one Mach number)
   // The reference cone of the rate term's linear value: panels along and around (half body).
