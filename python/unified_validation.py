@@ -186,9 +186,9 @@ def meridians(vtp, field):
 
 NOSE_JOB = """[body]
 kind = "bent-nose"
-nose_length = 7.0
-diameter = 1.75
-cylinder_length = 2.0
+nose_length = {length}
+diameter = {diameter}
+cylinder_length = {cylinder}
 nose_deflection_deg = 0.0
 axial_panels = 120
 circumferential_panels = 48
@@ -197,39 +197,45 @@ symmetry = "half"
 mach = {mach}
 alpha_deg = [0.0]
 [reference]
-area = 2.405
-length = 40.25
+area = {area}
+length = 1.0
 [method]
 model = "unified"
 steady_euler = "{form}"
 """
+# Tangent-ogive noses at zero incidence: (label, length, diameter, Mach numbers).
+NOSES = [("CKEM nose, 7 x 1.75 in (tip 14.25 deg)", 7.0, 1.75, (3.0, 4.0, 6.0, 10.0)),
+         ("3-caliber ogive, 3 x 1 (tip 18.92 deg)", 3.0, 1.0, (4.0, 6.0, 10.0))]
 
 
 def ogive_nose(hypan, out, tmp, md):
     """The CKEM nose at zero incidence: both steady forms against the axisymmetric Euler solution."""
-    md += ["### CKEM nose at zero incidence against exact Euler (steady pressure)", "",
-           "Tangent ogive 7 in long, 1.75 in diameter (tip 14.25 deg), 120 x 48 half body with a 2 in cylinder; "
-           "nose axial force on the base area against the space-marching axisymmetric Euler solution "
-           "(`python/axisymmetric_euler.py`, two grids extrapolated; its 14.25 deg cone reproduces Taylor-Maccoll "
-           "within 0.05 %). K = M tan(14.25 deg) is the hypersonic similarity parameter.", "",
-           "| M | K | CA Euler | steady_euler = \"cone\" (paper) | \"shock-expansion\" |", "|---|---|---|---|---|"]
+    md += ["### Ogive noses at zero incidence against exact Euler (steady pressure)", "",
+           "Tangent ogives, 120 x 48 half bodies with a cylinder of 2 in (CKEM) or 1 diameter; nose axial force on "
+           "the base area against the space-marching axisymmetric Euler solution (`python/axisymmetric_euler.py`, "
+           "two grids extrapolated; its 14.25 deg cone reproduces Taylor-Maccoll within 0.05 %). K = M tan(tip) is "
+           "the hypersonic similarity parameter.", "",
+           "| nose | M | K | CA Euler | steady_euler = \"cone\" (paper) | \"shock-expansion\" |", "|---|---|---|---|---|---|"]
     devs, curves = {}, {}
-    for mach in (3.0, 4.0, 6.0, 10.0):
-        euler, _, wall = axisymmetric_euler.nose_axial_force(mach, 7.0, 1.75)
-        row = []
-        for form in ("cone", "shock-expansion"):
-            job = Path(tmp) / f"nose-{mach:g}-{form}.toml"
-            job.write_text(NOSE_JOB.format(mach=mach, form=form))
-            vtp = Path(tmp) / f"nose-{mach:g}-{form}.vtp"
-            ca = run_job(hypan, job, "--cp", str(vtp))["cases"][0]["CA"]
-            row.append((ca, pct(ca, euler)))
-            if mach == 6.0:
-                curves[form] = meridians(vtp, "Cp M=6 alpha=0 beta=0")["lower"]
-        if mach == 6.0:
-            curves["euler"] = wall
-        devs[mach] = row[1][1]
-        md.append(f"| {mach:g} | {mach * 0.2540:.2f} | {euler:.5f} | {row[0][0]:.5f} ({row[0][1]:+.1f} %) | "
-                  f"{row[1][0]:.5f} ({row[1][1]:+.1f} %) |")
+    for label, length, diameter, machs in NOSES:
+        tip = 2 * math.atan(diameter / (2 * length))
+        for mach in machs:
+            euler, _, wall = axisymmetric_euler.nose_axial_force(mach, length, diameter)
+            row = []
+            for form in ("cone", "shock-expansion"):
+                job = Path(tmp) / f"nose-{length:g}-{mach:g}-{form}.toml"
+                job.write_text(NOSE_JOB.format(length=length, diameter=diameter, cylinder=2.0 if length == 7.0 else diameter,
+                                               area=math.pi * diameter**2 / 4, mach=mach, form=form))
+                vtp = Path(tmp) / f"nose-{length:g}-{mach:g}-{form}.vtp"
+                ca = run_job(hypan, job, "--cp", str(vtp))["cases"][0]["CA"]
+                row.append((ca, pct(ca, euler)))
+                if mach == 6.0 and length == 7.0:
+                    curves[form] = meridians(vtp, "Cp M=6 alpha=0 beta=0")["lower"]
+            if mach == 6.0 and length == 7.0:
+                curves["euler"] = wall
+            devs[(label, mach, mach * math.tan(tip))] = row[1][1]
+            md.append(f"| {label} | {mach:g} | {mach * math.tan(tip):.2f} | {euler:.5f} | {row[0][0]:.5f} "
+                      f"({row[0][1]:+.1f} %) | {row[1][0]:.5f} ({row[1][1]:+.1f} %) |")
     fig, ax = plt.subplots(figsize=(7, 4))
     ax.plot(curves["euler"][0], curves["euler"][1], "k-", label="exact Euler (axisymmetric marching)")
     for form, style in (("cone", "b."), ("shock-expansion", "r.")):
@@ -244,10 +250,11 @@ def ogive_nose(hypan, out, tmp, md):
     fig.savefig(out / "unified_ogive_nose_cp.png", dpi=110)
     plt.close(fig)
     md += ["", "The tangent cones of the paper's form keep each panel's cone pressure plus the linear chain's own "
-           "interaction, which at these K is small: about +6 % everywhere. Shock-expansion (Prandtl-Meyer along the "
+           "interaction, which at these K is small: +6 to +7 % throughout. Shock-expansion (Prandtl-Meyer along the "
            "generators from the tip's exact cone, replacing the chain's zero-incidence pressure) follows the Euler "
-           "expansion where K >= 1.5 and over-expands below K = 1, where the waves reflected from the shock "
-           "(neglected by the method) matter. The CKEM jobs (M 6, K = 1.52) use shock-expansion; the default stays "
+           "expansion where K >= 1.5 (both noses within 4 %) and over-expands at smaller K, where the waves reflected "
+           "from the shock (neglected by the method) hold the pressure up. The CKEM jobs (M 6, K = 1.52) use "
+           "shock-expansion; the default stays "
            "the paper's form.", "", "![CKEM nose Cp](unified_ogive_nose_cp.png)", ""]
     return devs
 
@@ -351,7 +358,7 @@ def main():
     md += [""] + body
     (out / "unified.md").write_text("\n".join(md) + "\n")
     # The guards: the issue's targets where they are met (CKEM CD is reported, not guarded), and the
-    # shock-expansion nose within 5 % of exact Euler where the CKEM jobs use it (K >= 1.5).
+    # shock-expansion noses within 5 % of exact Euler where K = M tan(tip) >= 1.5 (the CKEM jobs: 1.52).
     failed = [f"{s} deg cone CN_alpha {w[0]:.2f} %" for s, w in summary if w[0] > 3.0]
     failed += [f"{s} deg cone damping {max(w[1], w[2]):.2f} %" for s, w in summary if max(w[1], w[2]) > 10.0]
     for alpha, defl, dl, dd, dh in devs:
@@ -359,8 +366,8 @@ def main():
             failed.append(f"CKEM ({alpha:g}, {alpha + defl:g}) CL {dl:+.1f} %")
         if dh == dh and abs(dh) > 7.0:
             failed.append(f"CKEM ({alpha:g}, {alpha + defl:g}) Ch {dh:+.1f} %")
-    failed += [f"CKEM nose shock-expansion CA at M {m:g} {d:+.1f} % from Euler" for m, d in nose.items()
-               if m >= 6 and abs(d) > 5.0]
+    failed += [f"{label} shock-expansion CA at M {m:g} {d:+.1f} % from Euler" for (label, m, k), d in nose.items()
+               if k >= 1.5 and abs(d) > 5.0]
     if failed:
         sys.exit(f"report in {out}; outside the targets: {'; '.join(failed)}")
     print(f"wrote {out / 'unified.md'}")
