@@ -8,9 +8,10 @@
   with model = "linear"), paper Figs. 9-10 and 12-13;
 - jobs/ogive-cylinder-fineness-unified.toml: CN_alpha and x_cp against afterbody fineness at M 3,
   4.24 and 5.05 (Fig. 11), with the linear model at M 3;
-- the CKEM nose at zero incidence (M 3, 4, 6, 10): its steady pressure and axial force by the two
-  forms of the steady correction (steady_euler = "cone", "shock-expansion") against the exact
-  axisymmetric Euler solution (python/axisymmetric_euler.py);
+- two tangent-ogive noses at zero incidence (the CKEM nose at M 3, 4, 6, 10; a 3-caliber ogive at
+  M 4, 6, 10): axial force by the two forms of the steady correction (steady_euler = "cone",
+  "shock-expansion") against the exact axisymmetric Euler solution (python/axisymmetric_euler.py),
+  and the CKEM nose's Cp at M 6;
 - jobs/ckem-bent-nose.toml, jobs/ckem-undeflected.toml: CL, CD, Ch against CFL3D (Table 2) and Cp along the windward and
   leeward meridians of Table 1's five conditions (Figs. 3-7).
 Writes PNG plots and unified.md (tables with the deviations) in --out.
@@ -209,7 +210,7 @@ NOSES = [("CKEM nose, 7 x 1.75 in (tip 14.25 deg)", 7.0, 1.75, (3.0, 4.0, 6.0, 1
 
 
 def ogive_nose(hypan, out, tmp, md):
-    """The CKEM nose at zero incidence: both steady forms against the axisymmetric Euler solution."""
+    """Ogive noses at zero incidence: both steady forms against the axisymmetric Euler solution."""
     md += ["### Ogive noses at zero incidence against exact Euler (steady pressure)", "",
            "Tangent ogives, 120 x 48 half bodies with a cylinder of 2 in (CKEM) or 1 diameter; nose axial force on "
            "the base area against the space-marching axisymmetric Euler solution (`python/axisymmetric_euler.py`, "
