@@ -132,9 +132,10 @@ InfluenceMatrices AssembleSteadyInfluence(const Panels& p, std::span<const char>
         if (receiver_mach) {
           const double b = std::sqrt(panel_mach[i] * panel_mach[i] - 1);
           for (std::size_t e = 0; e < list.size(); ++e) {
-            // VelocityAtMach is -∇H1/2π; the loop below applies that factor to ∇H1.
-            const Eigen::Vector3d v = VelocityAtMach(g, static_cast<std::size_t>(list[e]), at, b) / -kInv2Pi;
-            for (int c = 0; c < 3; ++c) grad[3 * e + c] = v[c];
+            const Point3 d = SourceGradientAtMach(g, static_cast<std::size_t>(list[e]), at, b);
+            grad[3 * e] = d.x;
+            grad[3 * e + 1] = d.y;
+            grad[3 * e + 2] = d.z;
           }
         } else {
           kernels::SourceGradientBatch(set, list, at, grad, scratch);

@@ -68,21 +68,15 @@ inline Eigen::Vector3d Velocity(const PanelGeometry& g, std::size_t j, const Poi
   return -kInv2Pi * Eigen::Vector3d(s.grad.x, s.grad.y, s.grad.z);
 }
 
-// Velocity per unit source density of panel j at x (not on j) in a stream of Mach sqrt(1 + B²):
-// the subinclined kernel in a frame built for B, or the superinclined one.
-inline Eigen::Vector3d VelocityAtMach(const PanelGeometry& g, std::size_t j, const Point3& x, double B) {
+// ∇_x H1 of panel j at x (not on j) in a stream of Mach sqrt(1 + B²): the subinclined kernel in a
+// frame built for B, or the superinclined one (a source inclined exactly at the Mach angle: its own
+// frame's value).
+inline Point3 SourceGradientAtMach(const PanelGeometry& g, std::size_t j, const Point3& x, double B) {
   const auto& v = g.vertices[j];
   const kernels::SupersonicPanelFrame f = kernels::MakeSupersonicPanelFrame(v[0], v[1], v[2], B);
-  Point3 grad{0, 0, 0};
-  if (f.status == kernels::PanelInclination::kSubinclined) {
-    grad = kernels::SourceGradient(f, v[0], v[1], v[2], x, 0).grad;
-  } else {
-    const kernels::SuperinclinedInfluence s = kernels::SuperinclinedTriangleInfluence(v[0], v[1], v[2], x, B);
-    if (!s.valid)  // a source inclined exactly at the Mach angle: its own frame's value
-      return Velocity(g, j, x, false);
-    grad = s.grad;
-  }
-  return -kInv2Pi * Eigen::Vector3d(grad.x, grad.y, grad.z);
+  if (f.status == kernels::PanelInclination::kSubinclined) return kernels::SourceGradient(f, v[0], v[1], v[2], x, 0).grad;
+  const kernels::SuperinclinedInfluence s = kernels::SuperinclinedTriangleInfluence(v[0], v[1], v[2], x, B);
+  return s.valid ? s.grad : kernels::SourceGradient(g.frames[j], v[0], v[1], v[2], x, 0).grad;
 }
 
 inline Point3 Mirror(const Point3& x) { return {x.x, -x.y, x.z}; }

@@ -150,6 +150,19 @@ SteadyLinearModel::SteadyLinearModel(const Panels& panels, double mach, const St
     for (int k = 0; k < 4; ++k)
       velocity_[k][i] = inv * Eigen::Vector3d(rhs(static_cast<Eigen::Index>(i), k), s1[k], s2[k]);
   }
+
+  // The correction's zero-incidence term, once: where it replaces the thickness pressure, less the
+  // chain's own Cp of the thickness solution (DiagonalCorrection).
+  const DiagonalCorrection& c = options.correction;
+  if (!c.empty()) {
+    steady_cp0_ = c.cp0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (active_[i] && !c.replaces_thickness.empty() && c.replaces_thickness[i]) {
+        const Eigen::Vector3d& v0 = velocity_[0][i];
+        steady_cp0_[i] -=
+            kernels::PressureCoefficientGradient(options.pressure, v0.x(), v0.y(), v0.z(), PanelMach(i), options.gamma).value.cp;
+      }
+  }
 }
 
 SteadySurfaceFlow SteadyLinearModel::Solve(double alpha, double beta) const {
@@ -196,13 +209,7 @@ SteadySurfaceFlow SteadyLinearModel::SolveDirection(const FlowDirection& d, doub
     const DiagonalCorrection& c = options_.correction;
     if (!c.empty()) {
       const Eigen::Vector3d nrm = p.Normal(i);
-      f.cp[i] += c.cp0[i];
-      if (!c.replaces_thickness.empty() && c.replaces_thickness[i]) {
-        const Eigen::Vector3d& v0 = velocity_[0][i];
-        f.cp[i] -= kernels::PressureCoefficientGradient(options_.pressure, v0.x(), v0.y(), v0.z(), PanelMach(i),
-                                                        options_.gamma).value.cp;
-      }
-      f.cp[i] -= c.incidence[i] * nrm.dot(a);
+      f.cp[i] += steady_cp0_[i] - c.incidence[i] * nrm.dot(a);
       f.cp_alpha[i] -= c.incidence[i] * nrm.dot(a_alpha);
       f.cp_beta[i] -= c.incidence[i] * nrm.dot(a_beta);
     }

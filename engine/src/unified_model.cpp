@@ -178,29 +178,20 @@ UnifiedSetup PrepareUnified(const Panels& p, double mach, double ref_length, con
                                               s.unsteady, o.reference_axial_panels, o.reference_circumferential_panels);
   }
 
-  // The steady Euler pressures: along shock-expansion chains, or each panel's own cone.
-  std::vector<double> euler_cp(p.count, 0);
-  std::vector<char> replaced(p.count, 0);  // on a chain from an apex: Cp_E replaces the chain's
+  // Shock-expansion: on a chain from an apex its pressure replaces the chain's zero-incidence Cp. A
+  // chain that starts behind other panels (a compression after a cylinder) is a local cone on a
+  // body whose upstream interaction the chain resolves: it keeps the paper's additive cone form.
+  ShockExpansion se;
   if (o.shock_expansion) {
     std::vector<double> sigma(p.count, 0);
     for (std::size_t i = 0; i < p.count; ++i) sigma[i] = s.cones[i].half_angle;
-    const ShockExpansion se = ShockExpansionPressures(p, sigma, table, mach, base.gamma);
+    se = ShockExpansionPressures(p, sigma, table, mach, base.gamma);
     s.expansion_chains = se.chain_starts;
-    for (std::size_t i = 0; i < p.count; ++i) {
-      if (!(s.cones[i].half_angle > 0)) continue;
-      // A chain that starts behind other panels (a compression after a cylinder) is a local
-      // cone on a body whose upstream interaction the chain resolves: the paper's additive form.
-      replaced[i] = se.from_apex[i];
-      euler_cp[i] = se.from_apex[i] ? se.cp[i] : table.Lookup(mach, s.cones[i].half_angle).cp;
-    }
-  } else {
-    for (std::size_t i = 0; i < p.count; ++i)
-      if (s.cones[i].half_angle > 0) euler_cp[i] = table.Lookup(mach, s.cones[i].half_angle).cp;
   }
 
   DiagonalCorrection& dc = s.steady.correction;
   dc.cp0.assign(p.count, 0);
-  if (o.shock_expansion) dc.replaces_thickness = replaced;
+  dc.replaces_thickness = se.from_apex;  // empty without shock-expansion
   dc.incidence.assign(p.count, 0);
   if (with_rates) dc.rate.assign(p.count, 0);
   for (std::size_t i = 0; i < p.count; ++i) {
@@ -212,7 +203,7 @@ UnifiedSetup PrepareUnified(const Panels& p, double mach, double ref_length, con
     const double dA = e.cp_alpha - lin.cp_alpha;
     // On a shock-expansion chain from an apex the panel's zero-incidence Cp is the Euler value
     // itself: the chain's own thickness interaction is in the shock-expansion already.
-    dc.cp0[i] = replaced[i] ? euler_cp[i] : euler_cp[i] - lin.cp;
+    dc.cp0[i] = !se.from_apex.empty() && se.from_apex[i] ? se.cp[i] : e.cp - lin.cp;
     dc.incidence[i] = dA / cs;
     if (with_rates) {
       const double lin_damping = axis.count == 1 ? chain_damping[0] : kernels::InterpolateCubic(axis, chain_damping, sg);

@@ -14,6 +14,20 @@ inline engine::BodySpec OgiveCylinder(double nose_length, double diameter, doubl
   return s;
 }
 
+// `s` paneled axial x circumferential (half: y >= 0, mirrored).
+inline engine::BodySpec Paneled(engine::BodySpec s, int axial, int circumferential, bool half) {
+  s.axial_panels = axial;
+  s.circumferential_panels = circumferential;
+  s.half_body = half;
+  return s;
+}
+
+// The tangent-ogive cylinder, paneled axial x circumferential.
+inline engine::BodySpec OgiveCylinder(double nose_length, double diameter, double cylinder_length, int axial,
+                                      int circumferential, bool half = false) {
+  return Paneled(OgiveCylinder(nose_length, diameter, cylinder_length), axial, circumferential, half);
+}
+
 // The bent-nose body: a tangent-ogive nose turned nose-up by deflection_deg about the junction,
 // on a cylinder, paneled axial x circumferential (half: y >= 0, mirrored).
 inline engine::BodySpec BentNose(double nose_length, double diameter, double cylinder_length, double deflection_deg,
@@ -21,10 +35,7 @@ inline engine::BodySpec BentNose(double nose_length, double diameter, double cyl
   engine::BodySpec s = OgiveCylinder(nose_length, diameter, cylinder_length);
   s.kind = "bent-nose";
   s.nose_deflection_deg = deflection_deg;
-  s.axial_panels = axial;
-  s.circumferential_panels = circumferential;
-  s.half_body = half;
-  return s;
+  return Paneled(s, axial, circumferential, half);
 }
 
 // The benchmarks' 4,032-panel tangent-ogive-cylinder (nose 3, diameter 1, cylinder 7; 63 x 32).
@@ -40,10 +51,7 @@ inline engine::BodySpec Cone(double half_angle_deg, int axial, int circumferenti
   engine::BodySpec s;
   s.kind = "cone";
   s.half_angle_deg = half_angle_deg;
-  s.axial_panels = axial;
-  s.circumferential_panels = circumferential;
-  s.half_body = half;
-  return s;
+  return Paneled(s, axial, circumferential, half);
 }
 
 }  // namespace hypan::testing_support

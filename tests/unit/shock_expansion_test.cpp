@@ -52,11 +52,7 @@ TEST(ShockExpansion, ConeKeepsTheExactConeEverywhere) {
 // and, behind the tip, below the tangent cone's; a chain that starts behind panels without a cone
 // is not from an apex.
 TEST(ShockExpansion, OgiveExpandsBelowTheTangentCone) {
-  BodySpec s = testing_support::OgiveCylinder(7.0, 1.75, 2.0);
-  s.axial_panels = 60;
-  s.circumferential_panels = 16;
-  s.half_body = true;
-  const Panels p = MakePanels(MakeBody(s));
+  const Panels p = MakePanels(MakeBody(testing_support::OgiveCylinder(7.0, 1.75, 2.0, 60, 16, true)));
   const ConeTable table = TableAt(6.0);
   std::vector<double> sigma = Inclinations(p);
   const ShockExpansion se = ShockExpansionPressures(p, sigma, table, 6.0, 1.4);
@@ -75,8 +71,11 @@ TEST(ShockExpansion, OgiveExpandsBelowTheTangentCone) {
   for (std::size_t i = 0; i < p.count; ++i)
     if (p.centroid[0][i] < 3.5) sigma[i] = 0;
   const ShockExpansion late = ShockExpansionPressures(p, sigma, table, 6.0, 1.4);
-  for (std::size_t i = 0; i < p.count; ++i)
-    if (sigma[i] > 0) EXPECT_FALSE(late.from_apex[i]) << i;
+  for (std::size_t i = 0; i < p.count; ++i) {
+    if (sigma[i] > 0) {
+      EXPECT_FALSE(late.from_apex[i]) << i;
+    }
+  }
 }
 
 }  // namespace

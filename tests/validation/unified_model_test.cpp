@@ -154,11 +154,7 @@ TEST(UnifiedModel, UniformPanelMachNumbersAreTheUniformModel) {
 // the body (2.06, the "shock" rule) gives 0.83: the afterbody's lift develops over a length that
 // scales with β. Guards: 0.88 .. 1.04, and below the local value by more than 0.05.
 TEST(UnifiedModel, LocalEquivalentMachFollowsTheLinearModelOnAfterbodies) {
-  BodySpec s = testing_support::OgiveCylinder(3.0, 1.0, 6.0);
-  s.axial_panels = 144;
-  s.circumferential_panels = 32;
-  s.half_body = true;
-  const Panels p = MakePanels(MakeBody(s));
+  const Panels p = MakePanels(MakeBody(testing_support::OgiveCylinder(3.0, 1.0, 6.0, 144, 32, true)));
   const LoadReference ref{std::numbers::pi / 4, 1.0, Eigen::Vector3d::Zero()};
   const std::vector<bool> include = ForebodyComponents(p, false);
   const double M = 2.9;
@@ -187,11 +183,7 @@ TEST(UnifiedModel, ReceiverMachNumbersConvergeOnAfterbodies) {
   receiver.receiver_mach = true;
   std::vector<double> values;
   for (const auto& [axial, around] : {std::pair{72, 16}, std::pair{144, 16}, std::pair{72, 32}}) {
-    BodySpec s = testing_support::OgiveCylinder(3.0, 1.0, 6.0);
-    s.axial_panels = axial;
-    s.circumferential_panels = around;
-    s.half_body = true;
-    const Panels p = MakePanels(MakeBody(s));
+    const Panels p = MakePanels(MakeBody(testing_support::OgiveCylinder(3.0, 1.0, 6.0, axial, around, true)));
     const std::vector<bool> include = ForebodyComponents(p, false);
     const UnifiedSetup u = PrepareUnified(p, 2.9, 1.0, {}, {}, receiver, false);
     EXPECT_TRUE(u.steady.receiver_mach);

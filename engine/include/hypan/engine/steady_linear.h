@@ -126,6 +126,7 @@ class SteadyLinearModel {
   PlanarQuads quads_;
   std::array<Eigen::VectorXd, 4> sigma_;
   std::array<std::vector<Eigen::Vector3d>, 4> velocity_;  // ∇φ per panel of each basis problem
+  std::vector<double> steady_cp0_;  // the correction's zero-incidence term per panel (empty: none)
   SteadyLinearStatistics stats_;
 };
 
