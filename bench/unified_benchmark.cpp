@@ -54,7 +54,8 @@ void BM_UnifiedPrepare(benchmark::State& state) {
 BENCHMARK(BM_UnifiedPrepare)->ArgName("rates")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()->UseRealTime();
 
-// Arg: 0 linear, 1 unified. Steady model, harmonic model at k = 0.5, pitch and plunge loads.
+// Arg: 0 linear, 1 unified, 2 unified with receiver Mach numbers (the default where no panel is
+// superinclined at M∞, as here). Steady model, harmonic model at k = 0.5, pitch and plunge loads.
 void BM_UnifiedHarmonicCase(benchmark::State& state) {
   const Panels p = Ogive();
   const LoadReference ref{0.785, 10.0, Eigen::Vector3d::Zero()};
@@ -65,7 +66,9 @@ void BM_UnifiedHarmonicCase(benchmark::State& state) {
     SteadyLinearOptions o;
     UnsteadyLinearOptions uo;
     if (state.range(0)) {
-      const UnifiedSetup u = PrepareUnified(p, 3.0, 10.0, {}, {}, {}, true);
+      UnifiedOptions uni;
+      uni.receiver_mach = state.range(0) == 2;
+      const UnifiedSetup u = PrepareUnified(p, 3.0, 10.0, {}, {}, uni, true);
       mach = u.equivalent.mach;
       o = u.steady;
       uo = u.unsteady;
@@ -77,7 +80,7 @@ void BM_UnifiedHarmonicCase(benchmark::State& state) {
       benchmark::DoNotOptimize(IntegrateComplexLoads(p, model.Pressure(f, model.AddMotion(*m)).cp, ref, include));
   }
 }
-BENCHMARK(BM_UnifiedHarmonicCase)->ArgName("unified")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)
+BENCHMARK(BM_UnifiedHarmonicCase)->ArgName("unified")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()->UseRealTime();
 
 // The CKEM body (jobs/ckem-bent-nose.toml: 5,806 half-body panels) at M 6, one steady case.

@@ -26,6 +26,7 @@ add_library(hypan_engine STATIC
   src/equivalent_mach.cpp
   src/shock_expansion.cpp
   src/unified_model.cpp
+  src/method_defaults.cpp
 )
 add_library(hypan::engine ALIAS hypan_engine)
 target_include_directories(hypan_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

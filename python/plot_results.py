@@ -24,9 +24,13 @@ def derivatives_plot(f, out):
     ok = d["status"] == b"ok"
     if not ok.any():
         sys.exit("no successful derivatives rows to plot")
-    fig, axes = plt.subplots(1, 3, figsize=(12, 3.6))
-    for ax, key, label in zip(axes, ["CN_alpha", "Cm_alpha", "xcp"],
-                              [r"$C_{N\alpha}$ [1/rad]", r"$C_{m\alpha}$ [1/rad]", r"$x_{cp}/L_{ref}$"]):
+    keys = ["CN_alpha", "Cm_alpha", "xcp"]
+    names = [r"$C_{N\alpha}$ [1/rad]", r"$C_{m\alpha}$ [1/rad]", r"$x_{cp}/L_{ref}$"]
+    if "Cmq_plus_Cmalphadot" in d.dtype.names:  # pitch damping, from the harmonic problem
+        keys.append("Cmq_plus_Cmalphadot")
+        names.append(r"$C_{mq} + C_{m\dot\alpha}$")
+    fig, axes = plt.subplots(1, len(keys), figsize=(4 * len(keys), 3.6))
+    for ax, key, axis_label in zip(axes, keys, names):
         # One curve per k and per body of a [body] sweep (columns body_<key>).
         body_cols = [n for n in d.dtype.names if n.startswith("body_")]
         curves = {}
@@ -38,7 +42,7 @@ def derivatives_plot(f, out):
             label = ", ".join([f"k = {tag[0]:g}"] + [f"{c[5:]} = {v:g}" for c, v in zip(body_cols, tag[1:])])
             ax.plot(d["mach"][rows], d[key][rows], "o-", ms=3, label=label)
         ax.set_xlabel("Mach number")
-        ax.set_ylabel(label)
+        ax.set_ylabel(axis_label)
         ax.grid(alpha=0.3)
     axes[0].legend()
     fig.suptitle(f"{f['meta'].attrs.get('job_path', '')} ({f['meta'].attrs.get('model', '')})", fontsize=9)

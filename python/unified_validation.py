@@ -13,7 +13,10 @@
   "shock-expansion") against the exact axisymmetric Euler solution (python/axisymmetric_euler.py),
   and the CKEM nose's Cp at M 6;
 - jobs/ckem-bent-nose.toml, jobs/ckem-undeflected.toml: CL, CD, Ch against CFL3D (Table 2) and Cp along the windward and
-  leeward meridians of Table 1's five conditions (Figs. 3-7).
+  leeward meridians of Table 1's five conditions (Figs. 3-7);
+- ogive- and cone-cylinders at incidence with default settings against the 3-D space-marching Euler
+  table python/data/euler_incidence.json (python/space_marching_euler.py);
+- the pitch damping of the default job's ogive-cylinder on three meshes (harmonic, M 1.5-10).
 Writes PNG plots and unified.md (tables with the deviations) in --out.
 """
 import argparse
@@ -102,7 +105,9 @@ def cones(hypan, out, tmp, md):
         png = f"unified_cone_{sigma}.png"
         fig.savefig(out / png, dpi=110)
         plt.close(fig)
-        md += [f"### {sigma} deg cone (`jobs/cone-unified-{sigma}.toml`)", "", f"![{sigma} deg cone]({png})", "",
+        md += [f"### {sigma} deg cone (`jobs/cone-unified-{sigma}.toml`)", "",
+               "Reference: exact cone theory, a **consistency** check (the correction is built from the same cone "
+               "theory, so what remains is the panel method's discretisation error).", "", f"![{sigma} deg cone]({png})", "",
                "| M | M_e | margin | CN_alpha exact | unified | linear | CNq+CNad exact | unified | linear | "
                "Cmq+Cmad exact | unified |",
                "|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -134,6 +139,8 @@ def ogive(hypan, out, tmp, md):
     lin = [d for d in run_job(hypan, as_linear(job, tmp))["derivatives"] if d["status"] == "ok"]
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
     md += ["### Tangent-ogive-cylinder vs afterbody fineness (`jobs/ogive-cylinder-fineness-unified.toml`)", "",
+           "Reference: none here (the two models side by side); the exact-Euler comparison of these bodies is the "
+           "section \"against exact 3-D Euler\" below.", "",
            "![ogive-cylinder](unified_ogive_fineness.png)", "",
            "| M | L_cyl/D | M_e | CN_alpha unified | x_cp/D unified | CN_alpha linear | x_cp/D linear |", "|---|---|---|---|---|---|---|"]
     for mach, style in ((3.0, "o-"), (4.24, "s-"), (5.05, "d-")):
@@ -212,7 +219,8 @@ NOSES = [("CKEM nose, 7 x 1.75 in (tip 14.25 deg)", 7.0, 1.75, (3.0, 4.0, 6.0, 1
 def ogive_nose(hypan, out, tmp, md):
     """Ogive noses at zero incidence: both steady forms against the axisymmetric Euler solution."""
     md += ["### Ogive noses at zero incidence against exact Euler (steady pressure)", "",
-           "Tangent ogives, 120 x 48 half bodies with a cylinder of 2 in (CKEM) or 1 diameter; nose axial force on "
+           "Reference: exact axisymmetric Euler, **independent** (a separate solver; it shares only the Taylor-Maccoll "
+           "start at the tip). Tangent ogives, 120 x 48 half bodies with a cylinder of 2 in (CKEM) or 1 diameter; nose axial force on "
            "the base area against the space-marching axisymmetric Euler solution (`python/axisymmetric_euler.py`, "
            "two grids extrapolated; its 14.25 deg cone reproduces Taylor-Maccoll within 0.05 %). K = M tan(tip) is "
            "the hypersonic similarity parameter.", "",
@@ -269,6 +277,7 @@ def ckem(hypan, out, tmp, md):
         return next(c for c in cases[deflection] if abs(c["alpha_deg"] - alpha) < 1e-9)
 
     md += ["### CKEM bent-nose body at M 6 (`jobs/ckem-bent-nose.toml`, `jobs/ckem-undeflected.toml`) against CFL3D (paper Table 2)", "",
+           "Reference: CFL3D Euler (the paper's Table 2), **independent**. "
            "CL, CD on q A_B; Ch of the nose about x = 7 in on q A_B L, nose-up positive. CM is not compared: Table 2 "
            "gives it about an unstated c.g.; hypan's Cm here is about the nose tip.", "",
            "| body alpha | nose alpha | CL CFL3D | paper | hypan | CD CFL3D | paper | hypan | Ch CFL3D | paper | hypan | "
@@ -290,11 +299,11 @@ def ckem(hypan, out, tmp, md):
     d_cfd = cfd[(-2.0, 0.0)][2] - cfd[(-2.0, 2.0)][2]
     d_hyp = case(-2.0, 0.0)["CD"] - case(-2.0, 2.0)["CD"]
     ca_implied = (cfd[(-2.0, 0.0)][2] + cfd[(-2.0, 0.0)][0] * math.sin(math.radians(2.0))) / math.cos(math.radians(2.0))
-    # The same jobs with receiver Mach numbers (influence_mach = "receiver"; [method] is their last table).
+    # The same jobs with receiver Mach numbers (influence_mach = "receiver"; the jobs have no [method] table).
     receiver = {}
     for defl, name in ((0.0, "ckem-undeflected"), (2.0, "ckem-bent-nose")):
         job = Path(tmp) / f"{name}-receiver.toml"
-        job.write_text((ROOT / "jobs" / f"{name}.toml").read_text() + '\ninfluence_mach = "receiver"\n')
+        job.write_text((ROOT / "jobs" / f"{name}.toml").read_text() + '\n[method]\ninfluence_mach = "receiver"\n')
         for c in run_job(hypan, job)["cases"]:
             receiver[(c["alpha_deg"], defl)] = c
     md += ["With receiver Mach numbers (`influence_mach = \"receiver\"`, docs/unified-model.md), reported, not guarded:", "",
@@ -332,6 +341,115 @@ def ckem(hypan, out, tmp, md):
     return devs
 
 
+EULER_TABLE = ROOT / "python" / "data" / "euler_incidence.json"
+AFTERBODY_MESHES = ((80, 32), (160, 32))  # half bodies; the finer has twice the axial stations
+AFTERBODY_CYLINDERS = (0, 2, 4, 6, 10)
+
+
+def afterbody(hypan, out, tmp, md):
+    """Ogive- and cone-cylinders at incidence, default settings (no [method] keys), against the
+    independent 3-D space-marching Euler solution (python/space_marching_euler.py, its table in
+    python/data/euler_incidence.json). Returns [(label, worst CN_alpha %, worst x_cp calibers, mesh %)]."""
+    table = json.loads(EULER_TABLE.read_text())
+    md += ["### Ogive- and cone-cylinders at incidence against exact 3-D Euler (independent)", "",
+           "CN_alpha (base area, per radian) and x_cp (calibers from the tip) with **no `[method]` keys**, on "
+           f"{AFTERBODY_MESHES[0][0]} x {AFTERBODY_MESHES[0][1]} and {AFTERBODY_MESHES[1][0]} x "
+           f"{AFTERBODY_MESHES[1][1]} half bodies (the mesh column: the change between them), against the 3-D "
+           "space-marching Euler solution of the same bodies (`python/space_marching_euler.py`: crossflow-plane "
+           "finite volume, shock capturing, three grids Richardson-extrapolated; sharp cones within 0.3 % of the "
+           "exact first-order theory; docs/validation/euler-incidence.md). Reference: independent (another "
+           "solution of the Euler equations; it shares only the Taylor-Maccoll start at the tip). The issue's "
+           "target: 3 % and 0.1 caliber.", "",
+           "| nose | M | L_cyl/D | CN_alpha Euler | hypan | mesh | x_cp Euler | hypan | influence_mach |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    summary = []
+    fig_rows = []
+    for case in table["cases"]:
+        rows = {round(r["cylinder"], 6): r for r in case["rows"]}
+        cyls = [c for c in AFTERBODY_CYLINDERS if float(c) in rows]
+        if not cyls:
+            continue
+        nose, f, mach = case["nose"], case["fineness"], case["mach"]
+        results = []
+        for axial, around in AFTERBODY_MESHES:
+            job = Path(tmp) / f"afterbody-{nose}-{f:g}-{mach:g}-{axial}.toml"
+            job.write_text(f'[body]\nkind = "{nose}-cylinder"\nnose_length = {f!r}\ndiameter = 1.0\n'
+                           f'cylinder_length = [{", ".join(repr(float(c)) for c in cyls)}]\n'
+                           f'axial_panels = {axial}\ncircumferential_panels = {around}\nsymmetry = "half"\n'
+                           f'[flow]\nmach = {mach!r}\n[reference]\narea = {math.pi / 4!r}\nlength = 1.0\n')
+            results.append({d["body"]["cylinder_length"]: d for d in run_job(hypan, job)["derivatives"]})
+        worst_cn, worst_x, worst_mesh = 0.0, 0.0, 0.0
+        curve = []
+        for c in cyls:
+            e, h, h2 = rows[float(c)], results[1][float(c)], results[0][float(c)]
+            if h["status"] != "ok":
+                md.append(f"| {nose} {f:g} | {mach:g} | {c:g} | {e['cn_alpha']:.3f} | failed: {h['message'][:60]} | | | | |")
+                continue
+            dcn, dx, mesh = pct(h["CN_alpha"], e["cn_alpha"]), h["xcp"] - e["xcp_calibers"], pct(h2["CN_alpha"], h["CN_alpha"])
+            worst_cn = dcn if abs(dcn) > abs(worst_cn) else worst_cn
+            worst_x = dx if abs(dx) > abs(worst_x) else worst_x
+            worst_mesh = max(worst_mesh, abs(mesh))
+            curve.append((c, e["cn_alpha"], h["CN_alpha"], e["xcp_calibers"], h["xcp"]))
+            md.append(f"| {nose} {f:g} | {mach:g} | {c:g} | {e['cn_alpha']:.3f} | {h['CN_alpha']:.3f} ({dcn:+.1f} %) | "
+                      f"{mesh:+.1f} % | {e['xcp_calibers']:.2f} | {h['xcp']:.2f} ({dx:+.2f}) | "
+                      f"{h.get('method', {}).get('influence_mach', '')} |")
+        summary.append((f"{nose} {f:g}, M {mach:g}", worst_cn, worst_x, worst_mesh))
+        fig_rows.append((f"{nose} {f:g}, M {mach:g}", curve))
+    md.append("")
+    if fig_rows:
+        fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
+        for k, (label, curve) in enumerate(fig_rows):
+            color = f"C{k % 10}"
+            c = [r[0] for r in curve]
+            axes[0].plot(c, [r[1] for r in curve], "-", color=color, label=f"Euler, {label}")
+            axes[0].plot(c, [r[2] for r in curve], "o--", color=color, ms=4, label=f"hypan, {label}")
+            axes[1].plot(c, [r[3] for r in curve], "-", color=color)
+            axes[1].plot(c, [r[4] for r in curve], "o--", color=color, ms=4)
+        for ax, t in ((axes[0], "CN_alpha (base area)"), (axes[1], "x_cp / D from the tip")):
+            ax.set_xlabel("cylinder length / D")
+            ax.set_title(t + ": Euler (lines), hypan defaults (points)")
+            ax.grid(True, alpha=0.3)
+        axes[0].legend(fontsize=6)
+        fig.tight_layout()
+        fig.savefig(out / "unified_afterbody_euler.png", dpi=110)
+        plt.close(fig)
+        md += ["![afterbodies against 3-D Euler](unified_afterbody_euler.png)", ""]
+    return summary
+
+
+DAMPING_MESHES = ((60, 24), (120, 24), (60, 48))  # base, axial and circumferential refinements (half bodies)
+DAMPING_MACH = (1.5, 3.0, 6.0, 10.0)
+
+
+def damping_convergence(hypan, tmp, md):
+    """Pitch damping of the default job's ogive-cylinder (defaults, harmonic k -> 0) on three meshes.
+    Returns the largest spread over the meshes [%] and its Mach number."""
+    results = []
+    for axial, around in DAMPING_MESHES:
+        job = Path(tmp) / f"damping-{axial}-{around}.toml"
+        job.write_text('[body]\nkind = "ogive-cylinder"\nnose_length = 3.0\ndiameter = 1.0\ncylinder_length = 7.0\n'
+                       f'axial_panels = {axial}\ncircumferential_panels = {around}\nsymmetry = "half"\n'
+                       f'[flow]\nmach = [{", ".join(repr(m) for m in DAMPING_MACH)}]\n'
+                       '[reference]\nlength = 1.0\nmoment_center = [6.0, 0.0, 0.0]\n[motion]\nrigid = ["pitch", "plunge"]\n')
+        results.append(rows_by_mach(run_job(hypan, job)))
+    md += ["### Pitch damping of an ogive-cylinder: mesh convergence (defaults, harmonic)", "",
+           "The default job's body (3-caliber tangent ogive + 7 calibers), Cm_q + Cm_alphadot about x = 6 D (per q D/V) "
+           "at k -> 0 with no `[method]` keys, on " + ", ".join(f"{a} x {c}" for a, c in DAMPING_MESHES) +
+           " half bodies (axial, then circumferential refinement). Reference: none (a convergence study).", "",
+           "| M | influence_mach | " + " | ".join(f"{a} x {c}" for a, c in DAMPING_MESHES) + " | spread |",
+           "|---|---|" + "---|" * (len(DAMPING_MESHES) + 1)]
+    worst = (0.0, 0.0)
+    for m in DAMPING_MACH:
+        v = [r[m]["Cmq_plus_Cmalphadot"] for r in results]
+        size = [abs(x) for x in v]
+        spread = 100 * (max(size) / min(size) - 1) if min(v) * max(v) > 0 else float("inf")
+        worst = max(worst, (spread, m))
+        md.append(f"| {m:g} | {results[0][m]['method']['influence_mach']} | " + " | ".join(f"{x:.2f}" for x in v) +
+                  f" | {spread:.1f} % |")
+    md.append("")
+    return worst
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--hypan", default=str(ROOT / "build" / "bin" / "hypan"))
@@ -349,13 +467,33 @@ def main():
         ogive(a.hypan, out, tmp, body)
         nose = ogive_nose(a.hypan, out, tmp, body)
         devs = ckem(a.hypan, out, tmp, body)
-    md += ["## Summary", "", "| case | quantity | worst deviation from the reference | target |", "|---|---|---|---|"]
+        afterbodies = afterbody(a.hypan, out, tmp, body)
+        damping = damping_convergence(a.hypan, tmp, body)
+    md += ["## Summary", "",
+           "Each reference is labelled **independent** (a separate solution of the Euler equations, or published "
+           "data) or **consistency** (it shares theory or code with the solver: the rotationality correction is "
+           "the exact cone minus the chain's own cone, so on a cone the corrected model reproduces the cone theory "
+           "it is built from up to the panel method's discretisation error; such a check verifies the "
+           "implementation, not the method).", "",
+           "| case | quantity | reference | kind | worst deviation from the reference | target |",
+           "|---|---|---|---|---|---|"]
     for sigma, w in summary:
-        md.append(f"| {sigma} deg cone, detachment to M 20 | CN_alpha vs exact | {w[0]:.2f} % | 3 % |")
-        md.append(f"| {sigma} deg cone | CNq+CNad, Cmq+Cmad vs Brong | {w[1]:.2f} %, {w[2]:.2f} % | 10 % |")
+        md.append(f"| {sigma} deg cone, detachment to M 20 | CN_alpha | exact cone theory (Taylor-Maccoll + Sims) | "
+                  f"consistency | {w[0]:.2f} % | 3 % |")
+        md.append(f"| {sigma} deg cone | CNq+CNad, Cmq+Cmad | Brong's exact first-order theory | consistency | "
+                  f"{w[1]:.2f} %, {w[2]:.2f} % | 10 % |")
+    for (label, m, k), d in nose.items():
+        md.append(f"| {label} nose, M {m:g} (K = {k:.2f}) | CA, shock-expansion | exact axisymmetric Euler "
+                  f"(python/axisymmetric_euler.py) | independent | {d:+.1f} % | 5 % where K >= 1.5 |")
     for alpha, defl, dl, dd, dh in devs:
-        md.append(f"| CKEM body {alpha:g}, nose {alpha + defl:g} | CL, CD, Ch vs CFL3D | {dl:+.1f} %, {dd:+.1f} %, "
-                  f"{'n/a (CFL3D ~ 0)' if dh != dh else f'{dh:+.1f} %'} | 7 % |")
+        md.append(f"| CKEM body {alpha:g}, nose {alpha + defl:g} | CL, CD, Ch | CFL3D (paper Table 2) | independent | "
+                  f"{dl:+.1f} %, {dd:+.1f} %, {'n/a (CFL3D ~ 0)' if dh != dh else f'{dh:+.1f} %'} | 7 % |")
+    for label, dcn, dx, mesh in afterbodies:
+        md.append(f"| {label}, cylinders {AFTERBODY_CYLINDERS[0]}-{AFTERBODY_CYLINDERS[-1]} D | CN_alpha, x_cp | "
+                  f"3-D space-marching Euler | independent | {dcn:+.1f} %, {dx:+.2f} D (meshes within {mesh:.1f} %) | "
+                  f"3 %, 0.1 D (reported, not met everywhere) |")
+    md.append(f"| ogive-cylinder 3 + 7 D, M {DAMPING_MACH[0]:g}-{DAMPING_MACH[-1]:g} | Cm_q + Cm_alphadot | mesh "
+              f"refinement | convergence | {damping[0]:.1f} % (M {damping[1]:g}) | 2 % (guard 2.5 %) |")
     md += [""] + body
     (out / "unified.md").write_text("\n".join(md) + "\n")
     # The guards: the issue's targets where they are met (CKEM CD is reported, not guarded), and the
@@ -369,6 +507,8 @@ def main():
             failed.append(f"CKEM ({alpha:g}, {alpha + defl:g}) Ch {dh:+.1f} %")
     failed += [f"{label} shock-expansion CA at M {m:g} {d:+.1f} % from Euler" for (label, m, k), d in nose.items()
                if k >= 1.5 and abs(d) > 5.0]
+    if damping[0] > 2.5:
+        failed.append(f"ogive-cylinder pitch damping spreads {damping[0]:.1f} % over the meshes at M {damping[1]:g}")
     if failed:
         sys.exit(f"report in {out}; outside the targets: {'; '.join(failed)}")
     print(f"wrote {out / 'unified.md'}")

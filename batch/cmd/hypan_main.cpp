@@ -1,12 +1,15 @@
 // The `hypan` command: thin layer over hypan::batch. Exit codes: 0 success, 1 internal error,
 // 2 invalid input (option, value or job file), 3 detached shock (`hypan cone`), 4 `hypan run`
-// finished but some cases failed (each has its status and message in the output), 130 a sweep
-// stopped by Ctrl-C (the finished groups are saved; --resume continues).
+// finished but some cases failed (each has its status and message in the output), 128 + signal a
+// sweep stopped by SIGINT (Ctrl-C, 130), SIGTERM (143) or SIGHUP (129): the finished groups are
+// saved; --resume continues.
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <unistd.h>
 #include <iostream>
@@ -40,7 +43,7 @@ constexpr int kExitInternal = 1;
 constexpr int kExitInput = 2;
 constexpr int kExitDetached = 3;
 constexpr int kExitCasesFailed = 4;
-constexpr int kExitInterrupted = 130;  // stopped by Ctrl-C, what was done is saved
+constexpr int kExitSignalBase = 128;  // + the signal that stopped a sweep, what was done is saved
 
 struct ConeArgs {
   double mach = 0, half_angle_deg = 0, gamma = 1.4, pivot = 0.0;
@@ -65,12 +68,20 @@ struct InspectArgs {
   bool json = false;
 };
 
-// Set by SIGINT during a sweep: the run stops after the group in flight and saves what is done.
+// Set by SIGINT, SIGTERM or SIGHUP during a sweep (a batch scheduler's stop is SIGTERM, a closed
+// terminal SIGHUP): the run stops after the group in flight and saves what is done.
 std::atomic<bool> g_stop{false};
-extern "C" void OnInterrupt(int) {
+std::atomic<int> g_signal{0};
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
+extern "C" void OnInterrupt(int sig) {
+  g_signal.store(sig);
   g_stop.store(true);
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process at once
+  std::signal(sig, SIG_DFL);  // a second one ends the process at once
 }
+void CatchStopSignals(bool on) {
+  for (int sig : kStopSignals) std::signal(sig, on ? OnInterrupt : SIG_DFL);
+}
+int InterruptedExit() { return kExitSignalBase + (g_signal.load() ? g_signal.load() : SIGINT); }
 
 // One live line on a terminal, plain lines (at most every 2 s, and the last) otherwise.
 void ReportProgress(const hypan::batch::SweepProgress& p) {
@@ -136,7 +147,7 @@ int WithInputErrors(const std::string& job_path, F body) {
   return kExitInput;
 }
 
-int RunJob(const RunArgs& a) {
+int RunJobOf(const RunArgs& a) {
   using namespace hypan::batch;
   return WithInputErrors(a.job, [&] {
     const Job job = ParseJobFile(a.job);
@@ -162,15 +173,17 @@ int RunJob(const RunArgs& a) {
       o.log = [](const std::string& line) { spdlog::info("{}", line); };
       if (!a.quiet) o.progress = ReportProgress;
       o.stop = &g_stop;
-      std::signal(SIGINT, OnInterrupt);
+      CatchStopSignals(true);
       const SweepOutcome s = RunSweep(job, o);
-      std::signal(SIGINT, SIG_DFL);
-      if (g_mpi && g_mpi->rank() != 0) return s.interrupted ? kExitInterrupted : 0;  // rank 0 reports
+      CatchStopSignals(false);
+      if (g_mpi && g_mpi->rank() != 0) return s.interrupted ? InterruptedExit() : 0;  // rank 0 reports
       r = s.result;
       if (s.interrupted) {
-        spdlog::warn("interrupted: {} of {} groups saved in {}; continue with --resume", s.groups_run + s.groups_resumed,
+        const int sig = g_signal.load();
+        spdlog::warn("interrupted{}: {} of {} groups saved in {}; continue with --resume",
+                     sig ? fmt::format(" by signal {} ({})", sig, strsignal(sig)) : "", s.groups_run + s.groups_resumed,
                      s.groups_total, a.out);
-        return kExitInterrupted;
+        return InterruptedExit();
       }
       if (s.wrote_file) spdlog::info("wrote {} cases to {}", r.cases.size(), a.out);
     } else {
@@ -179,6 +192,7 @@ int RunJob(const RunArgs& a) {
         if (!a.cp.empty()) spdlog::warn("--cp: the cone models have no panels; no file written");
       } else {
         o.cp_vtp = a.cp.empty() ? job.output.cp_vtp : a.cp;
+        if (!o.cp_vtp.empty()) CheckOutputPath(o.cp_vtp, a.cp.empty() ? "[output] cp" : "--cp");
       }
       o.log = [](const std::string& line) { spdlog::info("{}", line); };
       r = RunJobCases(job, o);
@@ -199,6 +213,24 @@ int RunJob(const RunArgs& a) {
   });
 }
 
+// A numeric /meta attribute of a result file, 0 when absent (another tool may have put text there).
+double MetaNumber(const hypan::batch::ResultsSummary& s, const std::string& file, const std::string& key) {
+  const auto it = s.meta.find(key);
+  if (it == s.meta.end()) return 0;
+  char* end = nullptr;
+  const double x = std::strtod(it->second.c_str(), &end);
+  if (it->second.empty() || *end != '\0')
+    throw std::runtime_error(fmt::format("{}: /meta attribute '{}' is not a number: '{}'", file, key, it->second));
+  return x;
+}
+
+int RunJob(const RunArgs& a) {
+  const int rc = RunJobOf(a);
+  // An error on one member only (the output lock is rank 0's) would leave the others in a barrier.
+  if (rc == kExitInput && g_mpi && g_mpi->size() > 1) g_mpi->Abort(kExitInput);
+  return rc;
+}
+
 int RunInspect(const InspectArgs& a) {
   using namespace hypan::batch;
   try {
@@ -206,8 +238,8 @@ int RunInspect(const InspectArgs& a) {
     RunResult r;
     r.cases = s.cases;
     r.derivatives = s.derivatives;
-    if (s.meta.count("reference_area")) r.reference_area = std::stod(s.meta.at("reference_area"));
-    if (s.meta.count("reference_length")) r.reference_length = std::stod(s.meta.at("reference_length"));
+    r.reference_area = MetaNumber(s, a.file, "reference_area");
+    r.reference_length = MetaNumber(s, a.file, "reference_length");
     if (a.json) {
       nlohmann::json j = RunResultJson(r);
       j.erase("reference");
@@ -224,6 +256,8 @@ int RunInspect(const InspectArgs& a) {
     job.path = a.file;
     job.method.model = s.meta.count("model") ? s.meta.at("model") : "";
     job.body.kind = "(from the result file)";
+    job.reference.moment_center = {MetaNumber(s, a.file, "moment_center_x"), MetaNumber(s, a.file, "moment_center_y"),
+                                   MetaNumber(s, a.file, "moment_center_z")};
     std::cout << RunResultTable(job, r);
     return 0;
   } catch (const std::runtime_error& e) {
@@ -236,6 +270,7 @@ int RunMesh(const MeshArgs& a) {
   using namespace hypan::batch;
   return WithInputErrors(a.job, [&] {
     const Job job = ParseJobFile(a.job, JobPurpose::kGeometry);
+    if (!a.vtp.empty()) CheckOutputPath(a.vtp, "-o");
     const hypan::engine::BodySurface surface = hypan::engine::MakeBodySurface(job.body);
     for (const auto& w : surface.warnings) spdlog::warn("{}", w);
     const hypan::engine::SurfaceMesh& mesh = surface.mesh;
@@ -315,8 +350,12 @@ int main(int argc, char** argv) {
   }
   try {
     if (cone_cmd->parsed()) return RunCone(cone);
-    if (run_cmd->parsed() && run.resume && run.out.empty()) {
-      spdlog::error("--resume needs --out");
+    if (run_cmd->parsed() && run_cmd->count("--out") && run.out.empty()) {
+      spdlog::error("--out: the path is empty");
+      return kExitInput;
+    }
+    if (run_cmd->parsed() && run.out.empty() && (run.resume || !run.shard.empty())) {
+      spdlog::error("{} needs --out", run.resume ? "--resume" : "--shard");
       return kExitInput;
     }
     if (run_cmd->parsed()) return RunJob(run);

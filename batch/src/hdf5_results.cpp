@@ -10,6 +10,7 @@
 #include <complex>
 #include <cstdint>
 #include <cstring>
+#include <sstream>
 #include <filesystem>
 #include <limits>
 #include <optional>
@@ -62,6 +63,7 @@ struct DerivativeRowH5 {
   double body[kBodyKeys];
   double k_eval, CNq_plus_CNalphadot, Cmq_plus_Cmalphadot, CN_alphadot, Cm_alphadot, CN_q, Cm_q;
   double mach_equivalent, superinclination_margin, corrected_panels, clamped_panels;
+  char method[kMethodChars];  // the "auto" [method] options as resolved: "key=value; key=value"
 };
 // /motions: one row per (case, motion), `case` indexing /cases; /gaf: one row per (case, i, j).
 constexpr std::size_t kNameChars = 64;
@@ -135,7 +137,8 @@ hid_t CaseType(bool with_hinge, const std::vector<std::string>& body_keys) {
   return t;
 }
 
-hid_t DerivativeType(const std::vector<std::string>& body_keys, bool with_dynamic, bool with_unified) {
+hid_t DerivativeType(const std::vector<std::string>& body_keys, bool with_dynamic, bool with_unified,
+                     bool with_choices) {
   const hid_t t = H5Tcreate(H5T_COMPOUND, sizeof(DerivativeRowH5));
   const Id s8(FixedString(8), H5Tclose, "string type"), sm(FixedString(kMessageChars), H5Tclose, "string type");
 #define HYPAN_F(name) H5Tinsert(t, #name, HOFFSET(DerivativeRowH5, name), H5T_NATIVE_DOUBLE)
@@ -151,6 +154,10 @@ hid_t DerivativeType(const std::vector<std::string>& body_keys, bool with_dynami
   if (with_unified) {
     HYPAN_F(mach_equivalent), HYPAN_F(superinclination_margin), HYPAN_F(corrected_panels);
     HYPAN_F(clamped_panels);
+  }
+  if (with_choices) {
+    const Id sc(FixedString(kMethodChars), H5Tclose, "string type");
+    H5Tinsert(t, "method", HOFFSET(DerivativeRowH5, method), sc);
   }
 #undef HYPAN_F
   return t;
@@ -220,6 +227,9 @@ DerivativeRowH5 ToRow(const DerivativeRow& d) {
     r.mach_equivalent = u.mach_equivalent, r.superinclination_margin = u.superinclination_margin;
     r.corrected_panels = u.corrected_panels, r.clamped_panels = u.clamped_panels;
   }
+  std::string method;
+  for (const auto& c : d.choices) method += (method.empty() ? "" : "; ") + c.key + "=" + c.value;
+  Put(r.method, method);
   return r;
 }
 DerivativeRow FromRow(const DerivativeRowH5& r, const std::vector<std::string>& body_keys, bool dynamic,
@@ -236,6 +246,12 @@ DerivativeRow FromRow(const DerivativeRowH5& r, const std::vector<std::string>& 
   if (unified)
     d.unified = DerivativeRow::Unified{r.mach_equivalent, r.superinclination_margin, r.corrected_panels,
                                        r.clamped_panels};
+  std::istringstream method(Get(r.method));  // "key=value; key=value" (the reasons are not stored)
+  for (std::string item; std::getline(method, item, ';');) {
+    const auto first = item.find_first_not_of(' '), eq = item.find('=');
+    if (first != std::string::npos && eq != std::string::npos && eq > first)
+      d.choices.push_back({item.substr(first, eq - first), item.substr(eq + 1), ""});
+  }
   return d;
 }
 
@@ -247,12 +263,21 @@ void WriteTable(hid_t where, const char* name, hid_t type, const void* data, std
   if (rows) Check(H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), fmt::format("write {}", name));
 }
 
+// The extent of a dataset that must have `rank` dimensions: a file written by another tool may
+// hold any shape, and reading it into a buffer of the expected one would overrun it.
+std::vector<hsize_t> Extent(hid_t set, int rank, const std::string& name) {
+  const Id space(H5Dget_space(set), H5Sclose, "dataspace of " + name);
+  const int n = H5Sget_simple_extent_ndims(space);
+  if (n != rank) throw std::runtime_error(fmt::format("HDF5: /{} has {} dimensions, expected {}", name, n, rank));
+  std::vector<hsize_t> dims(static_cast<std::size_t>(rank), 0);
+  if (rank > 0) H5Sget_simple_extent_dims(space, dims.data(), nullptr);
+  return dims;
+}
+
 template <class T>
 std::vector<T> ReadTable(hid_t where, const char* name, hid_t type) {
   const Id set(H5Dopen2(where, name, H5P_DEFAULT), H5Dclose, fmt::format("open {}", name));
-  const Id space(H5Dget_space(set), H5Sclose, "dataspace");
-  hsize_t dims[1] = {0};
-  H5Sget_simple_extent_dims(space, dims, nullptr);
+  const std::vector<hsize_t> dims = Extent(set, 1, name);
   std::vector<T> rows(dims[0]);
   if (dims[0]) Check(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, rows.data()), fmt::format("read {}", name));
   return rows;
@@ -348,15 +373,16 @@ void WriteGroupTables(hid_t where, const GroupResult& g, bool has_hinge) {
       }
   }
   std::vector<DerivativeRowH5> derivs;
-  bool dynamic = false, unified = false;
+  bool dynamic = false, unified = false, choices = false;
   for (const auto& d : g.derivatives) {
     derivs.push_back(ToRow(d));
     dynamic = dynamic || d.dynamic.has_value();
     unified = unified || d.unified.has_value();
+    choices = choices || !d.choices.empty();
   }
   const std::vector<std::string> keys = BodyKeysOf(g);
   const Id ct(CaseType(has_hinge, keys), H5Tclose, "case type"),
-      dt(DerivativeType(keys, dynamic, unified), H5Tclose, "derivative type");
+      dt(DerivativeType(keys, dynamic, unified, choices), H5Tclose, "derivative type");
   WriteTable(where, "cases", ct, cases.data(), cases.size());
   WriteTable(where, "derivatives", dt, derivs.data(), derivs.size());
   if (!motions.empty()) {
@@ -414,7 +440,7 @@ void ReadResultTables(hid_t file, const std::string& what, std::vector<CaseResul
     unified = HasMember(set, "mach_equivalent");
   }
   const Id ct(CaseType(true, SweepableBodyKeys()), H5Tclose, "case type"),
-      dt(DerivativeType(SweepableBodyKeys(), true, true), H5Tclose, "derivative type");
+      dt(DerivativeType(SweepableBodyKeys(), true, true, true), H5Tclose, "derivative type");
   for (const auto& r : ReadTable<CaseRow>(file, "cases", ct)) cases.push_back(FromRow(r, hinge, keys));
   for (const auto& r : ReadTable<DerivativeRowH5>(file, "derivatives", dt))
     derivatives.push_back(FromRow(r, keys, dynamic, unified));
@@ -445,9 +471,7 @@ void WriteMotionCp(hid_t where, const std::string& name, const GroupResult& g) {
 void ReadMotionCp(hid_t file, GroupResult& g) {
   if (H5Lexists(file, "cp_motions", H5P_DEFAULT) <= 0) return;
   const Id set(H5Dopen2(file, "cp_motions", H5P_DEFAULT), H5Dclose, "open cp_motions");
-  const Id space(H5Dget_space(set), H5Sclose, "dataspace");
-  hsize_t dims[3] = {0, 0, 0};
-  H5Sget_simple_extent_dims(space, dims, nullptr);
+  const std::vector<hsize_t> dims = Extent(set, 3, "cp_motions");
   std::vector<std::complex<double>> flat(dims[0] * dims[1] * dims[2]);
   const Id type(ComplexType(), H5Tclose, "complex type");
   if (!flat.empty()) Check(H5Dread(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, flat.data()), "read cp_motions");
@@ -461,6 +485,37 @@ std::vector<double> Flatten(const std::vector<std::vector<double>>& m) {
   std::vector<double> out;
   for (const auto& row : m) out.insert(out.end(), row.begin(), row.end());
   return out;
+}
+
+// One /meta attribute as text: a scalar string or number (hypan writes only these). Any other
+// shape or type is an error, not a read into a buffer of the wrong size.
+std::string ReadMetaAttribute(hid_t attr, const std::string& what) {
+  const Id space(H5Aget_space(attr), H5Sclose, what + ": dataspace");
+  if (H5Sget_simple_extent_type(space) != H5S_SCALAR)
+    throw std::runtime_error(what + ": expected a scalar, found an array or empty attribute");
+  const Id type(H5Aget_type(attr), H5Tclose, what + ": type");
+  const H5T_class_t cls = H5Tget_class(type);
+  if (cls == H5T_STRING) {
+    const Id mem(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
+    if (H5Tis_variable_str(type) > 0) {
+      H5Tset_size(mem, H5T_VARIABLE);
+      H5Tset_cset(mem, H5Tget_cset(type));
+      char* value = nullptr;
+      Check(H5Aread(attr, mem, &value), what);
+      std::string out = value ? value : "";
+      H5free_memory(value);
+      return out;
+    }
+    std::vector<char> buf(H5Tget_size(type) + 1, '\0');
+    H5Tset_size(mem, buf.size());
+    Check(H5Aread(attr, mem, buf.data()), what);
+    return std::string(buf.data());
+  }
+  if (cls != H5T_INTEGER && cls != H5T_FLOAT)
+    throw std::runtime_error(what + ": expected a string or a number");
+  double value = 0;
+  Check(H5Aread(attr, H5T_NATIVE_DOUBLE, &value), what);
+  return fmt::format("{}", value);
 }
 
 }  // namespace
@@ -483,9 +538,7 @@ GroupResult ReadGroupPart(const std::string& path) {
   ReadResultTables(file, path, g.cases, g.derivatives, hinge);
   if (H5Lexists(file, "cp", H5P_DEFAULT) > 0) {
     const Id set(H5Dopen2(file, "cp", H5P_DEFAULT), H5Dclose, "open cp");
-    const Id space(H5Dget_space(set), H5Sclose, "dataspace");
-    hsize_t dims[2] = {0, 0};
-    H5Sget_simple_extent_dims(space, dims, nullptr);
+    const std::vector<hsize_t> dims = Extent(set, 2, "cp");
     std::vector<double> flat(dims[0] * dims[1]);
     if (!flat.empty()) Check(H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, flat.data()), "read cp");
     for (hsize_t i = 0; i < dims[0]; ++i)
@@ -587,8 +640,8 @@ void WriteResultsFile(const std::string& path, const ResultsFile& r) {
   });
 }
 
-ResultsSummary ReadResultsSummary(const std::string& path) {
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+namespace {
+ResultsSummary ReadSummaryOf(const std::string& path) {
   const Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open " + path + " (not an HDF5 file?)");
   ResultsSummary s;
   ReadResultTables(file, path, s.cases, s.derivatives, s.has_hinge);
@@ -607,23 +660,38 @@ ResultsSummary ReadResultsSummary(const std::string& path) {
                     "attribute");
       char name[256] = {0};
       H5Aget_name(attr, sizeof name, name);
-      const Id type(H5Aget_type(attr), H5Tclose, "attribute type");
-      if (H5Tget_class(type) == H5T_STRING) {
-        const Id mem(H5Tcopy(H5T_C_S1), H5Tclose, "string type");
-        H5Tset_size(mem, H5T_VARIABLE);
-        H5Tset_cset(mem, H5T_CSET_UTF8);
-        char* value = nullptr;
-        Check(H5Aread(attr, mem, &value), "read attribute");
-        s.meta[name] = value ? value : "";
-        H5free_memory(value);
-      } else {
-        double value = 0;
-        Check(H5Aread(attr, H5T_NATIVE_DOUBLE, &value), "read attribute");
-        s.meta[name] = fmt::format("{}", value);
-      }
+      s.meta[name] = ReadMetaAttribute(attr, fmt::format("/meta attribute '{}'", name));
     }
   }
   return s;
+}
+}  // namespace
+
+std::optional<std::string> ResultFileJobText(const std::string& path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  if (H5Fis_hdf5(path.c_str()) <= 0) return std::nullopt;
+  try {
+    const Id file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "open " + path);
+    if (H5Lexists(file, "meta", H5P_DEFAULT) <= 0) return std::nullopt;
+    const Id meta(H5Gopen2(file, "meta", H5P_DEFAULT), H5Gclose, "open meta");
+    if (H5Aexists(meta, "hypan_version") <= 0 || H5Aexists(meta, "job_text") <= 0) return std::nullopt;
+    const Id attr(H5Aopen(meta, "job_text", H5P_DEFAULT), H5Aclose, "job_text");
+    return ReadMetaAttribute(attr, "/meta attribute 'job_text'");
+  } catch (const std::runtime_error&) {
+    return std::nullopt;  // unreadable or of another shape: not one of ours
+  }
+}
+
+ResultsSummary ReadResultsSummary(const std::string& path) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  try {
+    return ReadSummaryOf(path);
+  } catch (const std::runtime_error& e) {
+    // Every message names the file (some come from deep inside the table readers).
+    const std::string m = e.what();
+    if (m.find(path) != std::string::npos) throw;
+    throw std::runtime_error(path + ": " + m);
+  }
 }
 
 }  // namespace hypan::batch

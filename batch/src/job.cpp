@@ -28,7 +28,8 @@ const std::map<std::string, std::vector<std::string>>& ValidKeys() {
       {"reference", {"area", "length", "moment_center"}},
       {"method",
        {"model", "pressure", "base_pressure", "harmonic_tolerance", "harmonic_max_level", "equivalent_mach",
-        "k_mapping", "rotationality", "min_cone_angle_deg", "steady_euler", "influence_mach", "compressibility_axis", "planar_quads"}},
+        "k_mapping", "rotationality", "min_cone_angle_deg", "steady_euler", "influence_mach", "compressibility_axis", "planar_quads",
+        "boundary_condition"}},
       {"motion", {"pivot", "rigid", "modes", "rate_normalization"}},
       {"output", {"cp", "store_cp"}},
   };
@@ -157,6 +158,7 @@ const std::map<std::string, std::vector<std::string>>& KindKeys() {
       {"cone", with({"half_angle_deg", "length"})},
       {"frustum", with({"half_angle_deg", "length", "nose_radius_ratio"})},
       {"ogive-cylinder", with({"nose_length", "diameter", "cylinder_length"})},
+      {"cone-cylinder", with({"nose_length", "diameter", "cylinder_length"})},
       {"bent-nose", with({"nose_length", "diameter", "cylinder_length", "nose_deflection_deg", "hinge_x"})},
       {"blunted-cone", with({"half_angle_deg", "length", "nose_radius"})},
       {"blunted-ogive", with({"nose_length", "diameter", "cylinder_length", "nose_radius"})},
@@ -247,7 +249,8 @@ void ParseBody(const Reader& r, const toml::table& body, engine::BodySpec& spec,
   };
   auto integer = [&](const char* key, int& dst) {
     if (const auto* n = body.get(key)) {
-      const auto v = n->value<int64_t>();
+      // is_integer: toml++ would read true as 1 (and a float 12.0 as 12).
+      const auto v = n->is_integer() ? n->value<int64_t>() : std::nullopt;
       if (!v || *v < 1 || *v > 100000) r.Fail(n->source(), fmt::format("'{}' must be an integer in [1, 100000]", key));
       dst = static_cast<int>(*v);
     }
@@ -504,8 +507,9 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
       }
     }
     choice("k_mapping", {"equivalent", "physical"}, job.method.k_mapping);
-    choice("steady_euler", {"shock-expansion", "cone"}, job.method.steady_euler);
-    choice("influence_mach", {"source", "receiver"}, job.method.influence_mach);
+    choice("steady_euler", {"auto", "shock-expansion", "cone"}, job.method.steady_euler);
+    choice("influence_mach", {"auto", "source", "receiver"}, job.method.influence_mach);
+    choice("boundary_condition", {"tangency", "mass-flux", "radial"}, job.method.boundary_condition);
     if (const auto* n = method->get("compressibility_axis")) {
       if (n->is_array()) {
         job.method.compressibility_direction = Triple(r, *n, "compressibility_axis");
@@ -515,7 +519,7 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
           r.Fail(n->source(), "'compressibility_axis' must lie in the plane y = 0 on a half body (symmetry = \"half\")");
         job.method.compressibility_axis = "vector";
       } else {
-        choice("compressibility_axis", {"body", "nose", "wind"}, job.method.compressibility_axis);
+        choice("compressibility_axis", {"auto", "body", "nose", "wind"}, job.method.compressibility_axis);
       }
     }
     if (const auto* n = method->get("rotationality")) {
@@ -591,13 +595,15 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
     r.Fail(where ? where->source() : root["motion"].node()->source(),
            fmt::format("model '{}' is steady: k > 0 and [motion] need a panel model (\"linear\")", job.method.model));
   }
-  if (purpose == JobPurpose::kRun && job.Unsteady() && job.method.compressibility_axis != "body")
+  const std::string& axis = job.method.compressibility_axis;
+  if (purpose == JobPurpose::kRun && job.Unsteady() && axis != "body" && axis != "auto")
     r.Fail(root["method"]["compressibility_axis"].node()->source(),
            "a compressibility axis other than \"body\" is steady only (k > 0 and [motion] need \"body\")");
-  if (purpose == JobPurpose::kRun && job.Unsteady() && job.method.influence_mach != "source")
-    r.Fail(root["method"]["influence_mach"].node()->source(),
-           "influence_mach = \"receiver\" is steady only (k > 0 and [motion] need \"source\")");
-  if (job.method.influence_mach != "source" && job.method.equivalent_mach != "local")
+  if (purpose == JobPurpose::kRun && job.Unsteady() && job.method.boundary_condition == "mass-flux")
+    r.Fail(root["method"]["boundary_condition"].node()->source(),
+           "boundary_condition = \"mass-flux\" is steady only (the harmonic method would need the unsteady density "
+           "term): use \"tangency\" or \"radial\" with k > 0 or [motion]");
+  if (job.method.influence_mach == "receiver" && job.method.equivalent_mach != "local")
     r.Fail(root["method"]["influence_mach"].node()->source(),
            "influence_mach applies to equivalent_mach = \"local\" only (one Mach number has no choice)");
   if (const toml::table* output = root["output"].as_table()) {
@@ -628,6 +634,14 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
 }
 
 Job ParseJobFile(const std::string& path, JobPurpose purpose) {
+  // A device (/dev/zero) or a folder would read forever or as empty text: only regular files,
+  // and of a size a job can have.
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw JobError(fmt::format("{}: job file not found", path));
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw JobError(fmt::format("{}: the job is not a regular file", path));
+  if (std::filesystem::file_size(path, ec) > kMaxJobFileBytes)
+    throw JobError(fmt::format("{}: the job file is larger than {} MiB", path, kMaxJobFileBytes >> 20));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw JobError(fmt::format("{}: cannot open job file", path));
   std::ostringstream ss;

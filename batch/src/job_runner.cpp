@@ -1,10 +1,107 @@
 #include "hypan/batch/job_runner.h"
 
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <string>
+#include <utility>
+
 #include <fmt/format.h>
 
 #include "hypan/batch/cone_cases.h"
 
 namespace hypan::batch {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The names of the quantities that are not finite ("" when all are).
+class NonFinite {
+ public:
+  void Check(const std::string& name, double v) {
+    if (!std::isfinite(v)) names_ += fmt::format("{}{} = {}", names_.empty() ? "" : ", ", name, v);
+  }
+  void Check(const std::string& name, std::complex<double> v) {
+    Check(name + ".re", v.real());
+    Check(name + ".im", v.imag());
+  }
+  // Marks the row failed when something was not finite.
+  template <class Row>
+  void FailIfAny(Row& row) const {
+    if (names_.empty() || row.status != "ok") return;
+    row.status = "failed";
+    row.message = fmt::format("non-finite result ({}): check [reference] area and length, and the mode files", names_);
+  }
+
+ private:
+  std::string names_;
+};
+
+void CheckCase(CaseResult& c) {
+  NonFinite bad;
+  for (const auto& [name, v] : {std::pair<const char*, double>{"CN", c.CN}, {"CA", c.CA}, {"CY", c.CY}, {"CL", c.CL},
+                                {"CD", c.CD}, {"Cm", c.Cm}, {"Cn", c.Cn}, {"Cl", c.Cl}, {"xcp", c.xcp}})
+    bad.Check(name, v);
+  if (c.Ch) bad.Check("Ch", *c.Ch);
+  for (const auto& m : c.motions)
+    for (const auto& [name, v] : {std::pair<const char*, std::complex<double>>{"CN", m.CN}, {"Cm", m.Cm}, {"CA", m.CA},
+                                  {"CY", m.CY}, {"Cn", m.Cn}, {"Cl", m.Cl}})
+      bad.Check(m.name + " " + name, v);
+  for (std::size_t i = 0; i < c.gaf.size(); ++i)
+    for (std::size_t j = 0; j < c.gaf[i].size(); ++j) bad.Check(fmt::format("Q[{}][{}]", i, j), c.gaf[i][j]);
+  bad.FailIfAny(c);
+}
+
+void BlankCase(CaseResult& c) {
+  c.CN = c.CA = c.CY = c.CL = c.CD = c.Cm = c.Cn = c.Cl = c.xcp = kNaN;
+  if (c.Ch) c.Ch = kNaN;
+  for (auto& k : c.components) k.CN = k.CA = k.CY = k.Cm = k.Cn = k.Cl = kNaN;
+  const std::complex<double> z(kNaN, kNaN);
+  for (auto& m : c.motions) {
+    m.CN = m.CA = m.CY = m.Cm = m.Cn = m.Cl = z;
+    if (m.Ch) m.Ch = z;
+  }
+  for (auto& row : c.gaf)
+    for (auto& q : row) q = z;
+}
+
+void CheckDerivatives(DerivativeRow& d) {
+  NonFinite bad;
+  bad.Check("CN_alpha", d.CN_alpha);
+  bad.Check("Cm_alpha", d.Cm_alpha);
+  bad.Check("xcp", d.xcp);
+  if (d.dynamic) {
+    const auto& y = *d.dynamic;
+    bad.Check("CNq_plus_CNalphadot", y.CNq_plus_CNalphadot);
+    bad.Check("Cmq_plus_Cmalphadot", y.Cmq_plus_Cmalphadot);
+    bad.Check("CN_alphadot", y.CN_alphadot);
+    bad.Check("Cm_alphadot", y.Cm_alphadot);
+    bad.Check("CN_q", y.CN_q);
+    bad.Check("Cm_q", y.Cm_q);
+  }
+  bad.FailIfAny(d);
+}
+
+void BlankDerivatives(DerivativeRow& d) {
+  d.CN_alpha = d.Cm_alpha = d.xcp = kNaN;
+  if (d.dynamic) {
+    auto& y = *d.dynamic;
+    y.CNq_plus_CNalphadot = y.Cmq_plus_Cmalphadot = y.CN_alphadot = y.Cm_alphadot = y.CN_q = y.Cm_q = kNaN;
+  }
+}
+
+}  // namespace
+
+void FailNonFinite(RunResult& r) {
+  for (auto& c : r.cases) {
+    CheckCase(c);
+    if (c.status != "ok") BlankCase(c);
+  }
+  for (auto& d : r.derivatives) {
+    CheckDerivatives(d);
+    if (d.status != "ok") BlankDerivatives(d);
+  }
+}
 
 Job JobForBody(const Job& job, const BodyVariant& body) {
   Job one = job;
@@ -31,6 +128,7 @@ RunResult RunJobCases(const Job& job, const PanelRunOptions& options) {
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const Job one = JobForBody(job, bodies[b]);
     RunResult r = IsConeModel(job.method.model) ? RunConeJob(one) : RunPanelJob(one, options);
+    FailNonFinite(r);
     TagBody(r, bodies[b]);
     if (b == 0) {
       all.reference_area = r.reference_area;

@@ -1,5 +1,7 @@
 #include "hypan/batch/mesh_output.h"
 
+#include "hypan/batch/job.h"
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -48,6 +50,21 @@ std::string MeshSummaryTable(const engine::SurfaceMesh& m, const engine::MeshPro
   return out;
 }
 
+void CheckOutputPath(const std::string& path, const std::string& option) {
+  namespace fs = std::filesystem;
+  if (path.empty()) throw JobError(fmt::format("{}: the path is empty", option));
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  // Replacing a device or a folder by rename would destroy it, or fail after all the work.
+  if (fs::exists(st) && !fs::is_regular_file(st))
+    throw JobError(fmt::format("{} {}: exists and is not a regular file", option, path));
+  const fs::path parent = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+  if (!fs::is_directory(parent, ec))
+    throw JobError(fmt::format("{} {}: the folder {} does not exist", option, path, parent.string()));
+  if (access(parent.c_str(), W_OK | X_OK) != 0)
+    throw JobError(fmt::format("{} {}: the folder {} is not writable", option, path, parent.string()));
+}
+
 void WriteFileAtomically(const std::string& path, const std::string& text) {
   const std::string tmp = fmt::format("{}.tmp.{}", path, static_cast<long>(getpid()));
   {
@@ -55,7 +72,10 @@ void WriteFileAtomically(const std::string& path, const std::string& text) {
     if (!out) throw std::runtime_error(fmt::format("{}: cannot write", path));
     out << text;
     out.flush();
-    if (!out) throw std::runtime_error(fmt::format("{}: write failed", path));
+    if (!out) {
+      std::remove(tmp.c_str());  // e.g. a full disk: no partial temporary left behind
+      throw std::runtime_error(fmt::format("{}: write failed", path));
+    }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);

@@ -14,6 +14,7 @@
 #include "hypan/engine/bodies.h"
 #include "hypan/engine/errors.h"
 #include "hypan/engine/loads.h"
+#include "hypan/engine/method_defaults.h"
 #include "hypan/engine/panels.h"
 #include "hypan/engine/steady_linear.h"
 #include "hypan/engine/unified_model.h"
@@ -43,6 +44,10 @@ int ComponentIndex(const engine::Panels& p, const std::string& name) {
 // ~1e-6 relative there, far below the discretisation error; docs/unsteady-linear.md).
 constexpr double kQuasiSteadyK = 1e-3;
 
+// compressibility_axis = "wind": the derivatives are central differences of the wind-axis
+// solutions at ±this α [rad] (0.5°; CN is odd in α, so the error is O(h²) ~ 1e-4 relative).
+constexpr double kWindDerivativeStep = 0.5 * std::numbers::pi / 180.0;
+
 // A phase change above this across one panel (λ Δx) leaves fewer than ~10 panels per pressure
 // wavelength: warn.
 constexpr double kMaxPhasePerPanel = 0.6;
@@ -69,6 +74,12 @@ int MotionIndex(const std::vector<engine::MotionField>& motions, const std::stri
   return -1;
 }
 
+engine::LinearBoundaryCondition BoundaryConditionOf(const std::string& name) {
+  if (name == "mass-flux") return engine::LinearBoundaryCondition::kMassFlux;
+  if (name == "radial") return engine::LinearBoundaryCondition::kRadialVelocity;
+  return engine::LinearBoundaryCondition::kExactTangency;
+}
+
 engine::UnifiedOptions UnifiedOptionsOf(const MethodSpec& m) {
   engine::UnifiedOptions o;
   o.local = m.equivalent_mach == "local";
@@ -79,6 +90,26 @@ engine::UnifiedOptions UnifiedOptionsOf(const MethodSpec& m) {
   o.min_half_angle = m.min_cone_angle_deg * kDeg;
   o.shock_expansion = m.steady_euler == "shock-expansion";
   o.receiver_mach = m.influence_mach == "receiver";
+  return o;
+}
+
+// The unified options at one Mach number on `panels` (in the model's axes): the "auto" keys
+// resolved from the geometry and flow, each choice appended to `choices`.
+engine::UnifiedOptions ResolvedUnifiedOptions(const MethodSpec& m, engine::UnifiedOptions o, const engine::Panels& panels,
+                                              const engine::SteadyLinearOptions& chain, double mach,
+                                              std::vector<DerivativeRow::MethodChoice>& choices) {
+  const std::vector<char> active = engine::ActiveFlags(panels, chain.passive_components);
+  auto record = [&](const engine::AutomaticChoice& c) { choices.push_back({c.key, c.value, c.reason}); };
+  if (m.steady_euler == "auto") {
+    const engine::AutomaticChoice c = engine::ChooseSteadyEuler(engine::SimilarityParameter(panels, active, mach));
+    o.shock_expansion = c.value == "shock-expansion";
+    record(c);
+  }
+  if (m.influence_mach == "auto" && o.local) {
+    const engine::AutomaticChoice c = engine::ChooseInfluenceMach(engine::AdmissibleMach(panels, active), mach);
+    o.receiver_mach = c.value == "receiver";
+    record(c);
+  }
   return o;
 }
 
@@ -117,6 +148,7 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
   opt.pressure = RuleOf(job.method.pressure);
   opt.gamma = job.flow.gamma;
   opt.planar_quads = job.method.planar_quads;
+  opt.boundary_condition = BoundaryConditionOf(job.method.boundary_condition);
   const int base = ComponentIndex(panels, "base");
   const bool base_loads = job.method.base_pressure != BasePressure::kNone && base >= 0;
   const std::vector<bool> include = engine::ForebodyComponents(panels, base_loads);
@@ -147,7 +179,13 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
   // case (solved at zero incidence there).
   const bool wind_axes = job.method.compressibility_axis == "wind";
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
-  if (job.method.compressibility_axis == "vector") {
+  std::vector<DerivativeRow::MethodChoice> job_choices;
+  if (job.method.compressibility_axis == "auto") {
+    Eigen::Vector3d axis;
+    const engine::AutomaticChoice c = engine::ChooseCompressibilityAxis(job.body, unsteady, axis);
+    axes = engine::AxesAlong(axis);
+    job_choices.push_back({c.key, c.value, c.reason});
+  } else if (job.method.compressibility_axis == "vector") {
     const auto& d = job.method.compressibility_direction;
     axes = engine::AxesAlong({d[0], d[1], d[2]});
   } else if (job.method.compressibility_axis == "nose" && job.body.kind == "bent-nose") {
@@ -157,14 +195,15 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
   const bool rotated = !axes.isIdentity(0);
   const engine::Panels axis_panels = rotated ? engine::RotatedPanels(panels, axes) : engine::Panels{};
   const engine::Panels& model_panels = rotated ? axis_panels : panels;
-  auto wind_flow = [&](double mach, double a, double b, std::string& warning) {
+  // The wind-axis flow at (a, b) with the unified options of its Mach number.
+  auto wind_flow = [&](double mach, double a, double b, const engine::UnifiedOptions& mach_unified, std::string& warning) {
     const engine::FlowDirection flow = engine::FlowDirectionOf(a, b);
     const Eigen::Matrix3d wind = engine::AxesAlong(flow.v);
     const engine::Panels wp = engine::RotatedPanels(panels, wind);
     double solve_mach = mach;
     engine::SteadyLinearOptions o = opt;
     if (unified) {
-      const engine::UnifiedSetup u = engine::PrepareUnified(wp, mach, ref.length, opt, uopt, unified_options, false);
+      const engine::UnifiedSetup u = engine::PrepareUnified(wp, mach, ref.length, opt, uopt, mach_unified, false);
       solve_mach = u.equivalent.mach;
       o = u.steady;
       warning = u.warning;
@@ -182,15 +221,18 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
     std::optional<engine::SteadyLinearModel> model;
     DerivativeRow steady_row;
     steady_row.mach = mach;
+    steady_row.choices = job_choices;
     engine::SteadySurfaceFlow f0;
     const auto start = std::chrono::steady_clock::now();
+    engine::UnifiedOptions mach_unified = unified_options;
     try {
       double solve_mach = mach;
       engine::SteadyLinearOptions mach_opt = opt;
       mach_uopt = uopt;
       if (unified) {
+        mach_unified = ResolvedUnifiedOptions(job.method, unified_options, model_panels, opt, mach, steady_row.choices);
         const engine::UnifiedSetup u =
-            engine::PrepareUnified(model_panels, mach, ref.length, opt, uopt, unified_options, unsteady);
+            engine::PrepareUnified(model_panels, mach, ref.length, opt, uopt, mach_unified, unsteady);
         solve_mach = u.equivalent.mach;
         mach_opt = u.steady;
         mach_uopt = u.unsteady;
@@ -201,7 +243,17 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
       }
       model.emplace(model_panels, solve_mach, mach_opt);
       f0 = model->SolveDirection(engine::FlowDirectionOf(0, 0).In(axes), 0, 0);
-      const engine::BodyLoads la = engine::IntegrateLoads(panels, f0.cp_alpha, ref, include);
+      engine::BodyLoads la = engine::IntegrateLoads(panels, f0.cp_alpha, ref, include);
+      if (wind_axes) {  // the axes turn with α: the derivative of the wind-axis solutions themselves
+        std::string unused;
+        const double h = kWindDerivativeStep;
+        const engine::BodyLoads up =
+            engine::IntegrateLoads(panels, wind_flow(mach, h, 0, mach_unified, unused).cp, ref, include);
+        const engine::BodyLoads down =
+            engine::IntegrateLoads(panels, wind_flow(mach, -h, 0, mach_unified, unused).cp, ref, include);
+        la.CN = (up.CN - down.CN) / (2 * h);
+        la.Cm = (up.Cm - down.Cm) / (2 * h);
+      }
       steady_row.CN_alpha = la.CN;
       steady_row.Cm_alpha = la.Cm;
       steady_row.xcp = ref.moment_center.x() / ref.length - la.Cm / la.CN;
@@ -273,7 +325,7 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
           d.status = "failed";
           d.message = fmt::format("k = {}: {}", k, e.what());
           um.reset();
-        } catch (const engine::NumericalError& e) {
+        } catch (const std::runtime_error& e) {  // numerical, superinclined (receiver Mach numbers)
           d.status = "failed";
           d.message = fmt::format("k = {}: {}", k, e.what());
           um.reset();
@@ -297,7 +349,7 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
           try {
             if (panels.mirror_y && b != 0)
               throw engine::InputError("beta", "a half body (mirrored across y = 0) needs a symmetric flow: beta = 0");
-            f = wind_axes && (a != 0 || b != 0) ? wind_flow(mach, a, b, wind_warning)
+            f = wind_axes && (a != 0 || b != 0) ? wind_flow(mach, a, b, mach_unified, wind_warning)
                                                 : model->SolveDirection(engine::FlowDirectionOf(a, b).In(axes), a, b);
           } catch (const std::exception& e) {  // input, superinclined (wind axes), detached, numerical
             r.status = "failed";

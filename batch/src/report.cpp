@@ -168,6 +168,15 @@ nlohmann::json RunResultJson(const RunResult& r) {
       row["corrected_panels"] = u.corrected_panels;
       row["clamped_panels"] = u.clamped_panels;
     }
+    if (!d.choices.empty()) {  // the "auto" [method] options as resolved here, and why
+      nlohmann::json method = nlohmann::json::object(), reasons = nlohmann::json::object();
+      for (const auto& c : d.choices) {
+        method[c.key] = c.value;
+        reasons[c.key] = c.reason;
+      }
+      row["method"] = method;
+      row["method_reasons"] = reasons;
+    }
     derivs.push_back(row);
   }
   return {{"cases", cases},
@@ -209,10 +218,12 @@ std::string RunResultTable(const Job& job, const RunResult& r) {
   if (motions) {
     out += "\nharmonic loads per unit motion (in-phase + i out-of-phase), about the moment centre\n";
     out += fmt::format("{:>7} {:>7} {:>6} {:>8} {:>22} {:>22}\n", "mach", "alpha", "k", "motion", "CN", "Cm");
-    for (const auto& c : r.cases)
+    for (const auto& c : r.cases) {
+      if (c.status != "ok") continue;  // a failed case has no loads (its row above gives the reason)
       for (const auto& m : c.motions)
         out += fmt::format("{:>7.3f} {:>7.2f} {:>6.3f} {:>8} {:>10.5f} {:>+10.5f}i {:>10.5f} {:>+10.5f}i\n", c.mach,
                            c.alpha_deg, c.k, m.name, m.CN.real(), m.CN.imag(), m.Cm.real(), m.Cm.imag());
+    }
   }
   out += "\nderivatives (per radian, about the moment centre)\n";
   const bool dynamic = std::any_of(r.derivatives.begin(), r.derivatives.end(),

@@ -1,5 +1,6 @@
 #include "hypan/batch/sweep.h"
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <exception>
@@ -9,9 +10,16 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <regex>
+#include <cerrno>
+#include <csignal>
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 #include <omp.h>
 
 #include "hypan/batch/cone_cases.h"
@@ -63,6 +71,7 @@ GroupResult RunGroup(const Job& job, const BodyVariant& body, const Group& g,
     o.log = log;
     r = RunPanelJob(one, o);
   }
+  FailNonFinite(r);
   TagBody(r, body);
   GroupResult out{std::move(r.cases), std::move(r.derivatives), {}, {}};
   for (auto& f : r.cp_fields) out.cp.push_back(std::move(f.cp));
@@ -82,6 +91,87 @@ bool ConcurrentGroups(const Job& job, const std::vector<engine::BodySurface>& su
   return panels <= kConcurrentGroupMaxPanels;
 }
 
+// Before any work: FILE.h5 may be created, or replaced when it is a result file of hypan; with
+// --resume an existing one must hold the same job text. Anything else is left untouched.
+void CheckResultTarget(const Job& job, const SweepOptions& opt) {
+  CheckOutputPath(opt.out, "--out");
+  const fs::path parts = PartsFolder(opt.out);
+  std::error_code ec;
+  if (fs::exists(parts, ec) && !fs::is_directory(parts, ec))
+    throw JobError(fmt::format("--out {}: {} exists and is not a folder", opt.out, parts.string()));
+  if (!fs::exists(opt.out, ec)) return;
+  const std::optional<std::string> text = ResultFileJobText(opt.out);
+  if (!text)
+    throw JobError(fmt::format("--out {}: exists and is not a result file of hypan; refusing to overwrite it",
+                               opt.out));
+  if (opt.resume && *text != job.text)
+    throw JobError(fmt::format("--out {}: was written for a different job text; --resume needs the same job file",
+                               opt.out));
+}
+
+// Holds FILE.h5.lock (flock) for the run, so that two runs never interleave their parts: a whole
+// run exclusively, job-array slices shared (they write disjoint parts). The kernel drops the lock
+// when the process dies, so a killed run never blocks the next one.
+class OutputLock {
+ public:
+  OutputLock(const std::string& out, bool shared) : path_(out + ".lock"), exclusive_(!shared) {
+    for (;;) {
+      fd_ = open(path_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+      if (fd_ < 0) throw JobError(fmt::format("--out {}: cannot create the lock file {}", out, path_));
+      if (flock(fd_, (shared ? LOCK_SH : LOCK_EX) | LOCK_NB) != 0) {
+        std::string holder = ReadText(path_);
+        holder.erase(holder.find_last_not_of(" \n") + 1);
+        close(fd_);
+        throw JobError(fmt::format("--out {}: another hypan run (PID {}) is writing it (lock {})", out,
+                                   holder.empty() ? "unknown" : holder, path_));
+      }
+      // The previous holder may have removed the file after we opened it: lock the one in place.
+      struct stat a {}, b {};
+      if (fstat(fd_, &a) == 0 && stat(path_.c_str(), &b) == 0 && a.st_ino == b.st_ino && a.st_dev == b.st_dev) break;
+      close(fd_);
+    }
+    // The PID is only for the message of a second run: failing to write it is harmless.
+    const std::string pid = fmt::format("{}\n", static_cast<long>(getpid()));
+    [[maybe_unused]] const bool noted = ftruncate(fd_, 0) == 0 && pwrite(fd_, pid.data(), pid.size(), 0) >= 0;
+  }
+  ~OutputLock() {
+    if (exclusive_) unlink(path_.c_str());  // slices leave it: another may still hold it
+    close(fd_);
+  }
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+
+ private:
+  std::string path_;
+  bool exclusive_;
+  int fd_ = -1;
+};
+
+// Removes the temporaries (NAME.tmp-PID, NAME.tmp.PID) that writers killed mid-write left in
+// `folder`; `name` limits them to one file's. A temporary of a live process is kept.
+void RemoveStaleTemporaries(const fs::path& folder, const std::string& name) {
+  static const std::regex tmp(R"((.*)\.tmp[-.]([0-9]{1,9}))");
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(folder, ec)) {
+    std::smatch m;
+    const std::string file = e.path().filename().string();
+    if (!std::regex_match(file, m, tmp) || (!name.empty() && m[1] != name)) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(m[2]));
+    if (pid == getpid() || kill(pid, 0) == 0 || errno != ESRCH) continue;
+    fs::remove(e.path(), ec);
+  }
+}
+
+// The "auto" [method] options as resolved per (mach, k) row, with their reasons: a JSON list of
+// {mach, k, key, value, reason} for /meta.
+std::string MethodChoicesJson(const std::vector<DerivativeRow>& rows) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const DerivativeRow& d : rows)
+    for (const auto& c : d.choices)
+      out.push_back({{"mach", d.mach}, {"k", d.k}, {"key", c.key}, {"value", c.value}, {"reason", c.reason}});
+  return out.dump();
+}
+
 }  // namespace
 
 std::string PartsFolder(const std::string& out) { return out + ".parts"; }
@@ -97,6 +187,14 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
   auto claim = [&] { return team.claim ? team.claim() : local_claims++; };
   if (opt.shards < 1 || opt.shard < 0 || opt.shard >= opt.shards)
     throw JobError(fmt::format("--shard {}/{}: need 0 <= i < n", opt.shard, opt.shards));
+  CheckResultTarget(job, opt);
+  std::optional<OutputLock> lock;
+  if (team.rank == 0) lock.emplace(opt.out, opt.shards > 1);
+  if (team.rank == 0 && opt.shards == 1) {  // alone on the file: any temporary left is a dead writer's
+    const fs::path out(opt.out);
+    RemoveStaleTemporaries(out.parent_path().empty() ? fs::path(".") : out.parent_path(), out.filename().string());
+    RemoveStaleTemporaries(PartsFolder(opt.out), "");
+  }
   const std::vector<BodyVariant> bodies = BodyVariants(job);
   std::vector<Group> groups;
   for (std::size_t b = 0; b < bodies.size(); ++b)
@@ -244,6 +342,7 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
     r.derivatives.insert(r.derivatives.end(), done[i].derivatives.begin(), done[i].derivatives.end());
   }
   // Reference values as the models resolve them (for a cone model: one trivial case).
+  std::array<double, 3> moment_center = job.reference.moment_center;
   if (IsConeModel(job.method.model)) {
     Job one = job;
     one.flow.mach = {job.flow.mach.front()};
@@ -257,6 +356,7 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
     const engine::LoadReference ref = PanelReference(job);
     outcome.result.reference_area = ref.area;
     outcome.result.reference_length = ref.length;
+    moment_center = {ref.moment_center.x(), ref.moment_center.y(), ref.moment_center.z()};
   }
   for (std::size_t b = 0; b < surfaces.size(); ++b) file.meshes.push_back({&surfaces[b].mesh, bodies[b].values});
   file.has_hinge = has_hinge;
@@ -272,15 +372,20 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
                {"compressibility_axis", job.method.compressibility_axis},
                {"steady_euler", job.method.steady_euler},
                {"influence_mach", job.method.influence_mach},
+               {"boundary_condition", job.method.boundary_condition},
+               {"method_choices", MethodChoicesJson(outcome.result.derivatives)},
                {"start_time", started},
                {"end_time", Now()},
                {"host", host},
                {"complete", outcome.interrupted ? "false" : "true"}};
-  file.meta_numbers = {{"threads", static_cast<double>(std::thread::hardware_concurrency())},
+  file.meta_numbers = {{"threads", static_cast<double>(omp_get_max_threads())},
                        {"ranks", static_cast<double>(team.size)},
                        {"shards", static_cast<double>(opt.shards)},
                        {"groups", static_cast<double>(file.groups.size())},
-                       {"groups_total", static_cast<double>(groups.size())}};
+                       {"groups_total", static_cast<double>(groups.size())},
+                       {"moment_center_x", moment_center[0]},
+                       {"moment_center_y", moment_center[1]},
+                       {"moment_center_z", moment_center[2]}};
   WriteResultsFile(opt.out, file);
   outcome.wrote_file = true;
   // Slices of a job array may still be reading parts: they keep the folder (same job text,

@@ -135,6 +135,15 @@ SurfaceMesh RevolveProfile(const std::vector<ProfileSegment>& profile, int axial
   return mesh;
 }
 
+namespace {
+// A tangent ogive shorter than its base radius would need an arc past 90 deg: the tip leaves the
+// axis (the paneled nose stays open) and the profile bulges ahead of it.
+void RequireOgiveLength(double L, double R) {
+  Require(L >= R, "nose_length",
+          fmt::format("a tangent ogive needs nose_length >= diameter/2 = {} (got {})", R, L));
+}
+}  // namespace
+
 std::vector<ProfileSegment> BodyProfile(const BodySpec& s) {
   Require(s.axial_panels >= 2, "axial_panels", "axial_panels must be >= 2");
   Require(s.circumferential_panels >= 3, "circumferential_panels", "circumferential_panels must be >= 3");
@@ -164,7 +173,18 @@ std::vector<ProfileSegment> BodyProfile(const BodySpec& s) {
     Require(s.diameter > 0, "diameter", "diameter must be > 0");
     Require(s.cylinder_length >= 0, "cylinder_length", "cylinder_length must be >= 0");
     const double R = s.diameter / 2;
+    RequireOgiveLength(s.nose_length, R);
     std::vector<ProfileSegment> p{TangentOgive(s.nose_length, R, "nose")};
+    if (s.cylinder_length > 0)
+      p.push_back(Line({s.nose_length, R}, {s.nose_length + s.cylinder_length, R}, "afterbody"));
+    return p;
+  }
+  if (s.kind == "cone-cylinder") {  // a conical nose of nose_length, then the cylinder
+    Require(s.nose_length > 0, "nose_length", "nose_length must be > 0");
+    Require(s.diameter > 0, "diameter", "diameter must be > 0");
+    Require(s.cylinder_length >= 0, "cylinder_length", "cylinder_length must be >= 0");
+    const double R = s.diameter / 2;
+    std::vector<ProfileSegment> p{Line({0, 0}, {s.nose_length, R}, "nose")};
     if (s.cylinder_length > 0)
       p.push_back(Line({s.nose_length, R}, {s.nose_length + s.cylinder_length, R}, "afterbody"));
     return p;
@@ -175,6 +195,7 @@ std::vector<ProfileSegment> BodyProfile(const BodySpec& s) {
     Require(s.cylinder_length >= 0, "cylinder_length", "cylinder_length must be >= 0");
     const double R = s.diameter / 2;
     Require(s.nose_radius > 0 && s.nose_radius < R, "nose_radius", "nose_radius must lie in (0, diameter/2)");
+    RequireOgiveLength(s.nose_length, R);
     std::vector<ProfileSegment> p = BluntedOgive(s.nose_length, R, s.nose_radius);
     const double x_base = p.back().point(1).x();
     if (s.cylinder_length > 0) p.push_back(Line({x_base, R}, {x_base + s.cylinder_length, R}, "afterbody"));
@@ -250,7 +271,16 @@ std::size_t SplitProfileAt(std::vector<ProfileSegment>& profile, double x) {
 }
 
 BodySurface MakeBodySurface(const BodySpec& s) {
-  if (s.kind != "mesh") return {MakeBody(s), {}};
+  if (s.kind != "mesh") {
+    BodySurface out{MakeBody(s), {}};
+    // A closed full body of revolution has no open edge; one would mean a profile that misses the
+    // axis, whose loads are wrong without any sign.
+    if (s.closed_base && !s.half_body) {
+      const std::size_t open = ComputeMeshProperties(out.mesh).open_edges;
+      Require(open == 0, "kind", fmt::format("the paneled {} has {} open edges (its profile does not close)", s.kind, open));
+    }
+    return out;
+  }
   Require(!s.file.empty(), "file", "kind = \"mesh\" needs 'file'");
   Require(s.scale > 0, "scale", "scale must be > 0");
   BodySurface out;
@@ -272,7 +302,8 @@ BodySurface MakeBodySurface(const BodySpec& s) {
 }
 
 double BodyLength(const BodySpec& s) {
-  if (s.kind == "ogive-cylinder" || s.kind == "bent-nose") return s.nose_length + s.cylinder_length;
+  if (s.kind == "ogive-cylinder" || s.kind == "bent-nose" || s.kind == "cone-cylinder")
+    return s.nose_length + s.cylinder_length;
   if (s.kind == "blunted-ogive") return BodyProfile(s).back().point(1).x();
   return s.length;
 }

@@ -24,13 +24,28 @@ HarmonicRates HarmonicRatesOf(double mach, double k_per_length, double time_mach
 HarmonicInfluence AssembleHarmonicInfluence(const Panels& p, std::span<const char> active, double mach,
                                             LinearBoundaryCondition bc, double k_per_length,
                                             const kernels::HarmonicKernelOptions& kernel, DodMethod method,
-                                            double time_mach, std::span<const double> panel_mach) {
+                                            double time_mach, std::span<const double> panel_mach, bool receiver_mach) {
   if (!(k_per_length >= 0) || !std::isfinite(k_per_length))
     throw InputError("k", fmt::format("the reduced frequency must be finite and >= 0 (got {})", k_per_length));
   const influence::PanelGeometry g = influence::Prepare(p, active, mach, bc, panel_mach);
+  receiver_mach = receiver_mach && !panel_mach.empty();
+  if (receiver_mach) {  // the harmonic kernel has no superinclined form: every source subinclined at every M_i
+    double largest = 0, admissible = INFINITY;
+    for (std::size_t i = 0; i < p.count; ++i)
+      if (active[i]) {
+        largest = std::max(largest, panel_mach[i]);
+        admissible = std::min(admissible, 1.0 / std::max(std::abs(p.normal[0][i]), 1e-300));
+      }
+    if (!(largest < admissible))
+      throw SuperinclinedError(fmt::format("receiver Mach numbers up to {} make panels superinclined (admissible below "
+                                           "M = {:.4f}); the harmonic kernel has no superinclined form: use "
+                                           "influence_mach = \"source\"",
+                                           largest, admissible),
+                               admissible);
+  }
   InfluencePattern pat = BuildInfluencePattern(p, active, mach, method);
   const std::size_t n = p.count;
-  std::vector<HarmonicRates> rates(n);  // per source panel
+  std::vector<HarmonicRates> rates(n);  // per panel (per source; per control point with receiver_mach)
   for (std::size_t j = 0; j < n; ++j)
     rates[j] = HarmonicRatesOf(panel_mach.empty() ? mach : panel_mach[j], k_per_length, time_mach);
 
@@ -56,14 +71,24 @@ HarmonicInfluence AssembleHarmonicInfluence(const Panels& p, std::span<const cha
     const Point3 x = At(p.centroid, i);
     const auto& r = g.receivers[i];
     std::span<const int> cols(A.cols.data() + begin, end - begin);
+    // Receiver Mach numbers: every source seen through the wave operator at M_i, in a frame built
+    // for it (subinclined: checked above).
+    const double b_i = receiver_mach ? std::sqrt(panel_mach[i] * panel_mach[i] - 1) : 0;
+    auto frame_of = [&](std::size_t j) {
+      if (!receiver_mach || j == i) return g.frames[j];
+      const auto& v = g.vertices[j];
+      const kernels::SupersonicPanelFrame f = kernels::MakeSupersonicPanelFrame(v[0], v[1], v[2], b_i);
+      return f.status == kernels::PanelInclination::kSubinclined ? f : g.frames[j];
+    };
     // Adds panel j's (or its mirror image's) influence at x to slot k.
     auto add = [&](std::size_t k, std::size_t j, bool mirror) {
       const auto& v = g.vertices[j];
       const Point3 at = mirror ? Mirror(x) : x;
       const bool self = !mirror && j == i;
-      const double lambda = rates[j].lambda;
+      const HarmonicRates& rate = rates[receiver_mach ? i : j];
+      const double lambda = rate.lambda;
       const kernels::HarmonicSourceIntegral h =
-          kernels::HarmonicSourceGradient(g.frames[j], v[0], v[1], v[2], at, self, rates[j].mu, kernel);
+          kernels::HarmonicSourceGradient(frame_of(j), v[0], v[1], v[2], at, self, rate.mu, kernel);
       const double ys = mirror ? -1.0 : 1.0;
       const Complex phase = std::polar(1.0, -lambda * (x.x - p.centroid[0][j])) * (-kInv2Pi);
       const Complex vx = phase * Complex(h.grad.x, -lambda * h.psi), vy = phase * (ys * h.grad.y),

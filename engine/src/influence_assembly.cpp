@@ -1,5 +1,7 @@
 #include "hypan/engine/influence_assembly.h"
 
+#include <optional>
+
 #include "influence_common.h"
 
 #include <algorithm>
@@ -107,6 +109,28 @@ InfluenceMatrices AssembleSteadyInfluence(const Panels& p, std::span<const char>
     std::vector<int> list;
     std::vector<std::size_t> slot;
     std::vector<double> grad, u;
+    // Receiver Mach numbers: every source in frames at the current row's M_i, vectorised where
+    // subinclined there. Rebuilt when M_i changes (rows of one ring share it), once per thread.
+    std::optional<kernels::SourcePanelSet> row_set;
+    std::vector<char> row_subinclined;
+    double row_set_mach = 0;
+    std::vector<int> sub_list, other;
+    std::vector<std::size_t> sub_at, other_at;
+    std::vector<double> sub_grad;
+    auto receiver_set = [&](double mi) -> const kernels::SourcePanelSet& {
+      if (row_set && row_set_mach == mi) return *row_set;
+      const double b = std::sqrt(mi * mi - 1);
+      row_set.emplace(b);
+      row_subinclined.assign(n, 0);
+      for (std::size_t j = 0; j < n; ++j) {
+        const auto& v = g.vertices[j];
+        const kernels::SupersonicPanelFrame f = active[j] ? kernels::MakeSupersonicPanelFrame(v[0], v[1], v[2], b) : g.frames[j];
+        row_subinclined[j] = active[j] && f.status == kernels::PanelInclination::kSubinclined;
+        row_set->Add(f, v[0], v[1], v[2]);
+      }
+      row_set_mach = mi;
+      return *row_set;
+    };
 #pragma omp for schedule(dynamic, 16)
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t begin = A.offsets[i];
@@ -130,12 +154,23 @@ InfluenceMatrices AssembleSteadyInfluence(const Panels& p, std::span<const char>
         }
         grad.resize(3 * list.size());
         if (receiver_mach) {
-          const double b = std::sqrt(panel_mach[i] * panel_mach[i] - 1);
+          const kernels::SourcePanelSet& rs = receiver_set(panel_mach[i]);
+          sub_list.clear(), sub_at.clear(), other.clear(), other_at.clear();
           for (std::size_t e = 0; e < list.size(); ++e) {
-            const Point3 d = SourceGradientAtMach(g, static_cast<std::size_t>(list[e]), at, b);
-            grad[3 * e] = d.x;
-            grad[3 * e + 1] = d.y;
-            grad[3 * e + 2] = d.z;
+            const bool sub = row_subinclined[static_cast<std::size_t>(list[e])];
+            (sub ? sub_list : other).push_back(list[e]);
+            (sub ? sub_at : other_at).push_back(e);
+          }
+          sub_grad.resize(3 * sub_list.size());
+          kernels::SourceGradientBatch(rs, sub_list, at, sub_grad, scratch);
+          for (std::size_t e = 0; e < sub_list.size(); ++e)
+            for (int c = 0; c < 3; ++c) grad[3 * sub_at[e] + c] = sub_grad[3 * e + c];
+          const double b = std::sqrt(panel_mach[i] * panel_mach[i] - 1);
+          for (std::size_t e = 0; e < other.size(); ++e) {  // superinclined at M_i
+            const Point3 d = SourceGradientAtMach(g, static_cast<std::size_t>(other[e]), at, b);
+            grad[3 * other_at[e]] = d.x;
+            grad[3 * other_at[e] + 1] = d.y;
+            grad[3 * other_at[e] + 2] = d.z;
           }
         } else {
           kernels::SourceGradientBatch(set, list, at, grad, scratch);

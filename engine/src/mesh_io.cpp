@@ -92,6 +92,8 @@ std::string ReadFile(const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec)) {
     Fail(path, "", std::filesystem::exists(path, ec) ? "not a regular file" : "file not found");
   }
+  constexpr std::uintmax_t kMaxMeshBytes = std::uintmax_t{4} << 30;  // ~100 M ASCII triangles
+  if (std::filesystem::file_size(path, ec) > kMaxMeshBytes) Fail(path, "", "larger than 4 GiB");
   std::ifstream in(path, std::ios::binary);
   if (!in) Fail(path, "", "cannot open file for reading");
   std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

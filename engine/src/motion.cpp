@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -85,6 +86,10 @@ MotionField VertexMotion(const SurfaceMesh& mesh, const Panels& p, const std::st
 }
 
 std::vector<Eigen::Vector3d> ReadModeFile(const std::string& path, std::size_t vertices) {
+  std::error_code ec;  // a device (/dev/zero) would be read forever, a folder as empty
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError("mode", fmt::format("{}: cannot open the mode file ({})", path,
+                                         std::filesystem::exists(path, ec) ? "not a regular file" : "not found"));
   std::ifstream in(path);
   if (!in) throw InputError("mode", fmt::format("{}: cannot open the mode file", path));
   std::vector<Eigen::Vector3d> u(vertices, Eigen::Vector3d::Zero());

@@ -52,6 +52,11 @@ void ValidateConeInput(double mach, double half_angle, double gamma) {
     throw InputError("gamma", fmt::format("gamma must be > 1 (got {})", gamma));
   if (!std::isfinite(mach) || mach <= 1.0)
     throw InputError("mach", fmt::format("Mach number must be > 1 (got {})", mach));
+  // The results reach the hypersonic limit long before (to 1e-10 by M = 1e4); beyond ~1e9 M² and
+  // the rate integration overflow.
+  constexpr double kMaxConeMach = 1e6;
+  if (mach > kMaxConeMach)
+    throw InputError("mach", fmt::format("Mach number must be <= {:g} (got {:g})", kMaxConeMach, mach));
   if (!std::isfinite(half_angle) || half_angle <= 0.0 || half_angle >= kPi / 2)
     throw InputError("half_angle", fmt::format("cone half-angle must lie in (0, 90) deg (got {} deg)",
                                                half_angle / kDeg));

@@ -28,8 +28,6 @@ UnsteadyLinearModel::UnsteadyLinearModel(const SteadyLinearModel& steady, double
   if (!(ref_length > 0) || !std::isfinite(ref_length))
     throw InputError("reference.length", fmt::format("the reference length must be > 0 (got {})", ref_length));
   steady_options_ = steady.options();
-  if (steady_options_.receiver_mach && !steady_options_.panel_mach.empty())
-    throw InputError("influence_mach", "receiver Mach numbers (influence_mach = \"receiver\") are steady only");
   if (steady_options_.boundary_condition == LinearBoundaryCondition::kMassFlux)
     throw InputError("boundary_condition",
                      "the harmonic method supports exact tangency and radial velocity; the mass-flux form "
@@ -37,7 +35,7 @@ UnsteadyLinearModel::UnsteadyLinearModel(const SteadyLinearModel& steady, double
   const Panels& p = steady.panels();
   influence_ = AssembleHarmonicInfluence(p, active_, steady.DomainMach(), steady_options_.boundary_condition, k / ref_length,
                                          options.kernel, steady_options_.dod, options.time_mach,
-                                         steady_options_.panel_mach);
+                                         steady_options_.panel_mach, steady_options_.receiver_mach);
   if (steady.quads().empty()) solver_.Factor(influence_.normalwash);
   else solver_.Factor(TieRows(influence_.normalwash, steady.quads()));  // the planar quads' shared strengths
   influence_.normalwash.values = {};  // factored: only the pattern is needed from here on

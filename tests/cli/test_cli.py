@@ -161,6 +161,31 @@ class Cli(unittest.TestCase):
             names = [a.get("Name") for a in piece.find("CellData")]
             self.assertEqual(sum(n.startswith("Cp ") for n in names), 4)
 
+    def test_wind_axis_derivatives_are_those_of_the_wind_axis_solutions(self):
+        head = ('[body]\nkind = "cone"\nhalf_angle_deg = 10\naxial_panels = 12\ncircumferential_panels = 16\n'
+                'symmetry = "half"\n[flow]\nmach = 2\nalpha_deg = [1]\n[method]\nmodel = "linear"\n')
+
+        def result(axis):
+            p = run("run", self.write_job(head + f'compressibility_axis = "{axis}"\n'), "--json")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            return json.loads(p.stdout)
+        wind, body = result("wind"), result("body")
+        c, d = wind["cases"][0], wind["derivatives"][0]
+        self.assertAlmostEqual(d["CN_alpha"] / (c["CN"] / math.radians(1)), 1, delta=2e-3)  # CN is odd in alpha
+        self.assertGreater(abs(d["CN_alpha"] / body["derivatives"][0]["CN_alpha"] - 1), 0.05)  # not the body's
+
+    def test_automatic_axis_is_the_bent_noses_own(self):
+        head = ('[body]\nkind = "bent-nose"\nnose_length = 3\ndiameter = 1\ncylinder_length = 3\n'
+                'nose_deflection_deg = 2\naxial_panels = 24\ncircumferential_panels = 16\nsymmetry = "half"\n'
+                '[flow]\nmach = 2.5\nalpha_deg = [-2, 3]\n')
+        auto = json.loads(run("run", self.write_job(head), "--json").stdout)
+        nose = json.loads(run("run", self.write_job(head + '[method]\ncompressibility_axis = "nose"\n'),
+                              "--json").stdout)
+        for a, n in zip(auto["cases"], nose["cases"]):
+            self.assertAlmostEqual(a["CL"], n["CL"], places=12)
+        self.assertEqual(auto["derivatives"][0]["method"]["compressibility_axis"], "nose")
+        self.assertIn("bent nose", auto["derivatives"][0]["method_reasons"]["compressibility_axis"])
+
     def test_compressibility_axis_options_agree_where_they_must(self):
         import h5py
         head = ('[body]\nkind = "bent-nose"\nnose_length = 3\ndiameter = 1\ncylinder_length = 3\n'
@@ -222,8 +247,21 @@ class Cli(unittest.TestCase):
                 self.assertIn("mach_equivalent", t.dtype.names)
                 self.assertAlmostEqual(float(t["mach_equivalent"][1]), rows[10.0]["mach_equivalent"], places=12)
                 self.assertEqual(f["meta"].attrs["model"], "unified")
-                self.assertEqual(f["meta"].attrs["steady_euler"], "cone")
-                self.assertEqual(f["meta"].attrs["influence_mach"], "source")
+                self.assertEqual(f["meta"].attrs["steady_euler"], "auto")
+                self.assertEqual(f["meta"].attrs["influence_mach"], "auto")
+                self.assertEqual(f["meta"].attrs["boundary_condition"], "tangency")
+                # the automatic choices, per row: in the table and with their reasons in /meta
+                method = [m.decode() for m in t["method"]]
+                self.assertIn("steady_euler=cone", method[0])  # K = 2 tan 10 deg = 0.35
+                self.assertIn("steady_euler=shock-expansion", method[1])  # K = 1.76
+                choices = json.loads(f["meta"].attrs["method_choices"])
+                self.assertTrue(any(c["key"] == "steady_euler" and c["mach"] == 10 and "K = " in c["reason"]
+                                    for c in choices))
+        for d in rows.values():  # the same choices in the JSON, each with its reason
+            self.assertEqual(set(d["method"]), {"compressibility_axis", "influence_mach", "steady_euler"})
+            self.assertEqual(set(d["method_reasons"]), set(d["method"]))
+        self.assertEqual(rows[2.0]["method"]["steady_euler"], "cone")
+        self.assertEqual(rows[10.0]["method"]["steady_euler"], "shock-expansion")
         p = run("run", self.write_job('[body]\nkind = "frustum"\nhalf_angle_deg = 10\nnose_radius_ratio = 0.5\n'
                                       'axial_panels = 6\ncircumferential_panels = 12\n'
                                       '[flow]\nmach = 4\n[method]\nmodel = "unified"\n'), "--json")
@@ -447,7 +485,7 @@ class Cli(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             ref = Path(d) / "ref.h5"
             self.assertEqual(run("run", name, "--out", str(ref), "--quiet").returncode, 0)
-            for sig in (signal.SIGKILL, signal.SIGINT):
+            for sig in (signal.SIGKILL, signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
                 out = Path(d) / f"run{int(sig)}.h5"
                 parts = Path(str(out) + ".parts")
                 proc = subprocess.Popen([HYPAN, "run", name, "--out", str(out), "--quiet"],
@@ -455,13 +493,20 @@ class Cli(unittest.TestCase):
                 deadline = time.time() + 60
                 while time.time() < deadline and len(list(parts.glob("group_*.h5"))) < 2:
                     time.sleep(0.02)
+                if sig == signal.SIGTERM:  # a second run on the same file meanwhile: refused, names the holder
+                    p = run("run", name, "--out", str(out), "--resume", "--quiet")
+                    self.assertEqual(p.returncode, 2, p.stderr)
+                    self.assertIn(f"PID {proc.pid}", p.stderr)
                 proc.send_signal(sig)
                 proc.wait(timeout=60)
+                err = proc.stderr.read()
+                proc.stderr.close()
                 done = len(list(parts.glob("group_*.h5")))
                 self.assertGreaterEqual(done, 2)
                 self.assertLess(done, 8, "the run finished before the signal: make the job slower")
-                if sig == signal.SIGINT:  # clean stop: exit 130, a partial file with what was done
-                    self.assertEqual(proc.returncode, 130, proc.stderr.read() if proc.stderr else "")
+                if sig != signal.SIGKILL:  # clean stop: exit 128 + signal, a partial file with what was done
+                    self.assertEqual(proc.returncode, 128 + int(sig), err)
+                    self.assertIn("interrupted", err)
                     with h5py.File(out) as f:
                         self.assertEqual(f["meta"].attrs["complete"], "false")
                         self.assertEqual(len(f["cases"]), 3 * done)
@@ -507,6 +552,205 @@ class Cli(unittest.TestCase):
                                   capture_output=True, text=True, timeout=120)
             self.assertEqual(plot.returncode, 0, plot.stderr)
         self.assertEqual(run("run", name, "--cp", "x.vtp").returncode, 2)  # one mesh per .vtp
+
+    SMALL_JOB = ('[body]\nhalf_angle_deg = 10\naxial_panels = 6\ncircumferential_panels = 8\n'
+                 '[flow]\nmach = [2]\nalpha_deg = [0, 2]\n')
+
+    def test_inspect_rejects_malformed_result_files(self):
+        import h5py
+        import shutil
+        name = self.write_job(self.SMALL_JOB)
+        with tempfile.TemporaryDirectory() as d:
+            good = Path(d) / "good.h5"
+            self.assertEqual(run("run", name, "--out", str(good), "--quiet").returncode, 0)
+
+            def attr_array(f):
+                del f["meta"].attrs["reference_area"]
+                f["meta"].attrs["reference_area"] = [1.0] * 1000
+
+            def string_array(f):
+                f["meta"].attrs["model"] = ["a", "b", "c"]
+
+            def text_number(f):
+                del f["meta"].attrs["reference_length"]
+                f["meta"].attrs["reference_length"] = "abc"
+
+            def table_2d(f):
+                del f["cases"]
+                f["cases"] = [[1.0, 2.0], [3.0, 4.0]]
+
+            for edit, named in [(attr_array, "reference_area"), (string_array, "model"),
+                                (text_number, "reference_length"), (table_2d, "/cases")]:
+                bad = Path(d) / f"{edit.__name__}.h5"
+                shutil.copy(good, bad)
+                with h5py.File(bad, "a") as f:
+                    edit(f)
+                for extra in ([], ["--json"]):
+                    p = run("inspect", str(bad), *extra)
+                    self.assertEqual(p.returncode, 2, f"{edit.__name__}: {p.stderr}")
+                    self.assertIn(str(bad), p.stderr)
+                    self.assertIn(named, p.stderr)
+
+    def test_out_must_be_a_new_file_or_a_hypan_result_file(self):
+        name = self.write_job(self.SMALL_JOB)
+        other = self.write_job(self.SMALL_JOB.replace("[0, 2]", "[0, 3]"))
+        with tempfile.TemporaryDirectory() as d:
+            d = Path(d)
+            junk = d / "junk.h5"
+            junk.write_bytes(os.urandom(4096))
+            job_copy = d / "job.toml"
+            job_copy.write_text(self.SMALL_JOB)
+            for out, why in [("/dev/null", "not a regular file"), (str(d), "not a regular file"),
+                             (str(d / "no" / "r.h5"), "does not exist"), (str(job_copy), "not a result file"),
+                             (str(junk), "not a result file"), ("", "empty")]:
+                before = Path(out).read_bytes() if Path(out).is_file() else None
+                for extra in ([], ["--resume"]):
+                    p = run("run", name, "--out", out, "--quiet", *extra)
+                    self.assertEqual(p.returncode, 2, f"{out}: {p.stderr}")
+                    self.assertIn(why, p.stderr)
+                    self.assertIn(f"--out {out}" if out else "--out", p.stderr)
+                    self.assertEqual(p.stdout, "")
+                    if before is not None:
+                        self.assertEqual(Path(out).read_bytes(), before, out)
+            self.assertEqual(sorted(x.name for x in d.iterdir()), ["job.toml", "junk.h5"])
+            # A result file of hypan: replaced by a new run; --resume only for the same job.
+            r = d / "r.h5"
+            self.assertEqual(run("run", other, "--out", str(r), "--quiet").returncode, 0)
+            before = r.read_bytes()
+            p = run("run", name, "--out", str(r), "--resume", "--quiet")
+            self.assertEqual(p.returncode, 2)
+            self.assertIn("different job", p.stderr)
+            self.assertEqual(r.read_bytes(), before)
+            # Temporaries of dead writers go; a live process's stays.
+            dead, live = d / "r.h5.tmp-999999999", d / f"r.h5.tmp-{os.getpid()}"
+            dead.write_text("x")
+            live.write_text("x")
+            self.assertEqual(run("run", name, "--out", str(r), "--quiet").returncode, 0)
+            self.assertFalse(dead.exists())
+            self.assertTrue(live.exists())
+            self.assertEqual(run("run", name, "--out", str(r), "--resume", "--quiet").returncode, 0)
+        p = run("run", name, "--shard", "0/2")
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("--shard needs --out", p.stderr)
+
+    def test_cp_path_is_checked_before_any_case_runs(self):
+        name = self.write_job('[body]\nkind = "ogive-cylinder"\nnose_length = 3\ndiameter = 1\n'
+                              'cylinder_length = 2\naxial_panels = 12\ncircumferential_panels = 12\n'
+                              '[flow]\nmach = [2]\nalpha_deg = [0]\n[method]\nmodel = "linear"\n')
+        with tempfile.TemporaryDirectory() as d:
+            targets = [(str(Path(d) / "no" / "cp.vtp"), "does not exist"), (d, "not a regular file")]
+            if os.geteuid() != 0:  # root writes into read-only folders
+                ro = Path(d) / "ro"
+                ro.mkdir()
+                ro.chmod(0o500)
+                targets.append((str(ro / "cp.vtp"), "not writable"))
+            for cp, why in targets:
+                p = run("run", name, "--cp", cp)
+                self.assertEqual(p.returncode, 2, p.stderr)
+                self.assertIn(f"--cp {cp}", p.stderr)
+                self.assertIn(why, p.stderr)
+                self.assertEqual(p.stdout, "")  # no case ran
+            p = run("mesh", name, "-o", str(Path(d) / "no" / "m.vtp"))
+            self.assertEqual(p.returncode, 2)
+            self.assertIn("does not exist", p.stderr)
+            self.assertEqual([x.name for x in Path(d).rglob("*tmp*")], [])
+
+    def test_job_must_be_a_regular_file(self):
+        for path in ["/dev/zero", tempfile.gettempdir()]:
+            p = subprocess.run([HYPAN, "run", path], capture_output=True, text=True, timeout=20)
+            self.assertEqual(p.returncode, 2, path)
+            self.assertIn(f"{path}: the job is not a regular file", p.stderr)
+        p = run("run", "/nonexistent/job.toml")
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("not found", p.stderr)
+
+    def test_small_input_messages(self):
+        name = self.write_job(self.SMALL_JOB.replace("axial_panels = 6", "axial_panels = true"))
+        p = run("mesh", name)
+        self.assertEqual(p.returncode, 2)
+        self.assertIn(f"{name}:3:", p.stderr)
+        self.assertIn("'axial_panels' must be an integer", p.stderr)
+        for mach in ["1e154", "1e300"]:
+            p = run("cone", "--mach", mach, "--half-angle", "10")
+            self.assertEqual(p.returncode, 2, p.stderr)
+            self.assertIn("--mach", p.stderr)
+            self.assertNotIn("detachment", p.stderr)
+
+    def test_tangent_ogive_shorter_than_its_radius_is_refused(self):
+        for kind, extra in [("ogive-cylinder", ""), ("bent-nose", "nose_deflection_deg = 2\n"),
+                            ("blunted-ogive", "nose_radius = 0.05\n")]:
+            name = self.write_job(f'[body]\nkind = "{kind}"\ndiameter = 1\nnose_length = 0.2\ncylinder_length = 2\n'
+                                  f'{extra}[flow]\nmach = 2\n')
+            for cmd in ("run", "mesh"):
+                p = run(cmd, name, "--json")
+                self.assertEqual(p.returncode, 2, f"{kind}: {p.stdout}")
+                self.assertEqual(p.stdout, "")
+                self.assertIn(f"{name}:4:", p.stderr)
+                self.assertIn("nose_length >= diameter/2", p.stderr)
+
+    def test_inspect_prints_the_moment_centre_used(self):
+        name = self.write_job(self.SMALL_JOB + "[reference]\nmoment_center = [0.5, 0, 0]\n")
+        with tempfile.TemporaryDirectory() as d:
+            out = Path(d) / "m.h5"
+            self.assertEqual(run("run", name, "--out", str(out), "--quiet").returncode, 0)
+            p = run("inspect", str(out))
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("moment centre [0.5, 0, 0]", p.stdout)
+
+    def test_meta_threads_is_the_openmp_thread_count(self):
+        import h5py
+        name = self.write_job(self.SMALL_JOB)
+        with tempfile.TemporaryDirectory() as d:
+            out = Path(d) / "t.h5"
+            p = subprocess.run([HYPAN, "run", name, "--out", str(out), "--quiet"], capture_output=True, text=True,
+                               timeout=120, env=dict(os.environ, OMP_NUM_THREADS="3"))
+            self.assertEqual(p.returncode, 0, p.stderr)
+            with h5py.File(out) as f:
+                self.assertEqual(f["meta"].attrs["threads"], 3)
+
+    def test_non_finite_results_fail_and_print_no_numbers(self):
+        import h5py
+        import numpy as np
+        loads = ["CN", "CA", "CY", "CL", "CD", "Cm", "Cn", "Cl", "xcp"]
+        name = self.write_job(self.SMALL_JOB + '[reference]\narea = 1e-320\n[method]\nmodel = "linear"\n')
+        p = run("run", name, "--json")
+        self.assertEqual(p.returncode, 4, p.stderr)
+        j = json.loads(p.stdout)
+        for c in j["cases"]:
+            self.assertEqual(c["status"], "failed")
+            self.assertEqual([c[k] for k in loads], [None] * len(loads))
+        d = j["derivatives"][0]
+        self.assertEqual((d["status"], d["CN_alpha"], d["Cm_alpha"], d["xcp"]), ("failed", None, None, None))
+        self.assertIn("non-finite", d["message"])
+        table = run("run", name).stdout
+        self.assertNotIn("0.00000", table)
+        self.assertIn("failed", table)
+        with tempfile.TemporaryDirectory() as tmp:
+            out = Path(tmp) / "n.h5"
+            self.assertEqual(run("run", name, "--out", str(out), "--quiet").returncode, 4)
+            with h5py.File(out) as f:
+                self.assertTrue(all(s == b"failed" for s in f["cases"]["status"]))
+                self.assertTrue(np.isnan(f["cases"]["CN"]).all())
+                self.assertTrue(np.isnan(f["derivatives"]["CN_alpha"]).all())
+            p = run("inspect", str(out), "--json")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIsNone(json.loads(p.stdout)["cases"][0]["CN"])
+            # A mode of 1e300 amplitude: generalized forces overflow; the case fails, no inf in the JSON.
+            body = self.SMALL_JOB.split("[flow]")[0]
+            job = Path(tmp) / "m.toml"
+            job.write_text(body)
+            vtp = Path(tmp) / "m.vtp"
+            self.assertEqual(run("mesh", str(job), "-o", str(vtp)).returncode, 0)
+            n = len(ET.parse(vtp).getroot().find(".//Points/DataArray").text.split()) // 3
+            (Path(tmp) / "big.csv").write_text("vertex,dx,dy,dz\n" + "".join(f"{i},0,0,1e300\n" for i in range(n)))
+            job.write_text(body + '[flow]\nmach = 2\nalpha_deg = 0\nk = 0.2\n[method]\nmodel = "linear"\n'
+                           '[motion]\nrigid = ["pitch"]\nmodes = [{name = "big", file = "big.csv"}]\n')
+            p = run("run", str(job), "--json")
+            self.assertEqual(p.returncode, 4, p.stderr)
+            c = json.loads(p.stdout)["cases"][0]
+            self.assertEqual(c["status"], "failed")
+            self.assertIn("non-finite", c["message"])
+            self.assertNotIn("Infinity", p.stdout)
 
     def test_two_mpi_ranks_and_two_shards_equal_one_process(self):
         import h5py

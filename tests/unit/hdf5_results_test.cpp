@@ -1,8 +1,14 @@
 // Group parts round-trip through HDF5: every field, optional Ch, long messages cut, Cp matrix.
 #include "hypan/batch/hdf5_results.h"
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <limits>
+#include <optional>
 #include <string>
+
+#include "hypan/batch/job_runner.h"
 
 #include <gtest/gtest.h>
 
@@ -53,6 +59,44 @@ TEST(Hdf5Results, GroupPartRoundTrips) {
     EXPECT_EQ(r.derivatives[0].message, "fine");
   }
   EXPECT_THROW(ReadGroupPart(dir + "/missing.h5"), std::runtime_error);
+}
+
+// Only a result file of hypan has a job text: a part file, text or a missing file has none.
+TEST(Hdf5Results, ResultFileJobTextOnlyForResultFiles) {
+  const std::string dir = ::testing::TempDir();
+  ResultsFile f;
+  f.meta = {{"hypan_version", "0"}, {"job_text", "[body]\n"}};
+  WriteResultsFile(dir + "/r.h5", f);
+  EXPECT_EQ(ResultFileJobText(dir + "/r.h5"), std::optional<std::string>("[body]\n"));
+  WriteGroupPart(dir + "/p.h5", GroupResult{}, false);
+  EXPECT_FALSE(ResultFileJobText(dir + "/p.h5"));
+  std::ofstream(dir + "/t.h5") << "not hdf5";
+  EXPECT_FALSE(ResultFileJobText(dir + "/t.h5"));
+  EXPECT_FALSE(ResultFileJobText(dir + "/missing.h5"));
+}
+
+// A row with a non-finite result fails naming it; every failed row's results become NaN.
+TEST(Hdf5Results, NonFiniteResultsFailTheRow) {
+  RunResult r;
+  CaseResult ok, inf, failed;
+  ok.CN = 1;
+  inf.CN = std::numeric_limits<double>::infinity();
+  failed.status = "failed";
+  r.cases = {ok, inf, failed};
+  DerivativeRow d;
+  d.xcp = std::nan("");
+  r.derivatives = {d};
+  FailNonFinite(r);
+  EXPECT_EQ(r.cases[0].status, "ok");
+  EXPECT_EQ(r.cases[0].CN, 1);
+  EXPECT_EQ(r.cases[1].status, "failed");
+  EXPECT_NE(r.cases[1].message.find("CN = inf"), std::string::npos);
+  for (int i : {1, 2}) {
+    EXPECT_TRUE(std::isnan(r.cases[i].CN));
+    EXPECT_TRUE(std::isnan(r.cases[i].xcp));
+  }
+  EXPECT_EQ(r.derivatives[0].status, "failed");
+  EXPECT_TRUE(std::isnan(r.derivatives[0].CN_alpha));
 }
 
 }  // namespace

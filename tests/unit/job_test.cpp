@@ -198,15 +198,35 @@ TEST(Job, UnifiedModelKeys) {
   EXPECT_NE(ErrorOf(head + "k_mapping = \"x\"\n").find("unknown k_mapping"), std::string::npos);
   EXPECT_NE(ErrorOf(head + "rotationality = 1\n").find("true or false"), std::string::npos);
   EXPECT_NE(ErrorOf(head + "min_cone_angle_deg = 50\n").find("[0, 45)"), std::string::npos);
-  EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n[flow]\nmach = 2\n[method]\nk_mapping = \"physical\"\n")
+  EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n[flow]\nmach = 2\n[method]\nmodel = \"linear\"\nk_mapping = \"physical\"\n")
                 .find("unified\" only"),
+            std::string::npos);
+}
+
+// No [method] keys: the unified model, its options left to hypan ("auto", resolved per body and
+// Mach number, engine/method_defaults.h), exact tangency.
+TEST(Job, DefaultsNeedNoMethodKeys) {
+  const Job j = ParseJobText("[body]\nhalf_angle_deg = 5\n[flow]\nmach = 8\n", "job.toml");
+  EXPECT_EQ(j.method.model, "unified");
+  EXPECT_EQ(j.method.steady_euler, "auto");
+  EXPECT_EQ(j.method.influence_mach, "auto");
+  EXPECT_EQ(j.method.compressibility_axis, "auto");
+  EXPECT_EQ(j.method.boundary_condition, "tangency");
+}
+
+TEST(Job, BoundaryConditionKey) {
+  const std::string head = "[body]\nhalf_angle_deg = 5\n[flow]\nmach = 3\n[method]\n";
+  for (const char* v : {"tangency", "mass-flux", "radial"})
+    EXPECT_EQ(ParseJobText(head + "boundary_condition = \"" + v + "\"\n", "job.toml").method.boundary_condition, v);
+  EXPECT_NE(ErrorOf(head + "boundary_condition = \"neumann\"\n").find("job.toml:6"), std::string::npos);
+  EXPECT_NE(ErrorOf(head + "boundary_condition = \"mass-flux\"\n[motion]\nrigid = [\"pitch\"]\n").find("steady only"),
             std::string::npos);
 }
 
 TEST(Job, CompressibilityAxisKey) {
   const std::string head = "[body]\nhalf_angle_deg = 5\n[flow]\nmach = 3\n[method]\n";
-  EXPECT_EQ(ParseJobText(head, "job.toml").method.compressibility_axis, "body");
-  for (const char* v : {"body", "nose", "wind"})
+  EXPECT_EQ(ParseJobText(head, "job.toml").method.compressibility_axis, "auto");
+  for (const char* v : {"auto", "body", "nose", "wind"})
     EXPECT_EQ(ParseJobText(head + "compressibility_axis = \"" + v + "\"\n", "job.toml").method.compressibility_axis, v);
   const Job j = ParseJobText(head + "compressibility_axis = [1, 0, -0.05]\n", "job.toml");
   EXPECT_EQ(j.method.compressibility_axis, "vector");
@@ -223,22 +243,25 @@ TEST(Job, CompressibilityAxisKey) {
 
 TEST(Job, SteadyEulerKey) {
   const std::string head = "[body]\nhalf_angle_deg = 5\n[flow]\nmach = 6\n[method]\n";
-  EXPECT_EQ(ParseJobText(head + "model = \"unified\"\n", "job.toml").method.steady_euler, "cone");
+  EXPECT_EQ(ParseJobText(head + "model = \"unified\"\n", "job.toml").method.steady_euler, "auto");
+  EXPECT_EQ(ParseJobText(head + "model = \"unified\"\nsteady_euler = \"cone\"\n", "job.toml").method.steady_euler, "cone");
   EXPECT_EQ(ParseJobText(head + "model = \"unified\"\nsteady_euler = \"shock-expansion\"\n", "job.toml").method.steady_euler,
             "shock-expansion");
   EXPECT_NE(ErrorOf(head + "model = \"unified\"\nsteady_euler = \"newtonian\"\n").find("job.toml:7"), std::string::npos);
-  EXPECT_NE(ErrorOf(head + "steady_euler = \"cone\"\n").find("unified"), std::string::npos);
+  EXPECT_NE(ErrorOf(head + "model = \"linear\"\nsteady_euler = \"cone\"\n").find("unified"), std::string::npos);
 }
 
 TEST(Job, InfluenceMachKey) {
   const std::string head = "[body]\nhalf_angle_deg = 5\n[flow]\nmach = 3\n[method]\nmodel = \"unified\"\n";
-  EXPECT_EQ(ParseJobText(head, "job.toml").method.influence_mach, "source");
+  EXPECT_EQ(ParseJobText(head, "job.toml").method.influence_mach, "auto");
   EXPECT_EQ(ParseJobText(head + "influence_mach = \"receiver\"\n", "job.toml").method.influence_mach, "receiver");
   EXPECT_NE(ErrorOf(head + "influence_mach = \"pair\"\n").find("job.toml:7"), std::string::npos);
   EXPECT_NE(ErrorOf(head + "influence_mach = \"receiver\"\nequivalent_mach = \"shock\"\n").find("local"),
             std::string::npos);
-  EXPECT_NE(ErrorOf(head + "influence_mach = \"receiver\"\n[motion]\nrigid = [\"pitch\"]\n").find("steady only"),
-            std::string::npos);
+  // Harmonic too (the harmonic kernel takes receiver Mach numbers where no source is superinclined).
+  EXPECT_EQ(ParseJobText(head + "influence_mach = \"receiver\"\n[motion]\nrigid = [\"pitch\"]\n", "job.toml")
+                .method.influence_mach,
+            "receiver");
 }
 
 TEST(Job, MissingFileIsAJobError) { EXPECT_THROW(ParseJobFile("/nonexistent/job.toml"), JobError); }

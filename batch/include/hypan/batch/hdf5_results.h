@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <complex>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct GroupResult {
 
 // Messages longer than this are cut (the strings are fixed-length for pandas).
 inline constexpr std::size_t kMessageChars = 512;
+inline constexpr std::size_t kMethodChars = 128;  // the derivatives' "method" column
 
 // Writes a group part atomically (temporary file, then rename). Throws std::runtime_error.
 void WriteGroupPart(const std::string& path, const GroupResult& g, bool has_hinge);
@@ -55,5 +57,9 @@ struct ResultsSummary {
   std::size_t cp_groups = 0, panels = 0;
 };
 ResultsSummary ReadResultsSummary(const std::string& path);
+
+// The job text a result file of hypan was written for (/meta job_text); nullopt when `path` is
+// not such a file (another HDF5 file, any other file, missing).
+std::optional<std::string> ResultFileJobText(const std::string& path);
 
 }  // namespace hypan::batch

@@ -2,6 +2,7 @@
 // Job files (TOML): parsing and validation of everything before any work starts.
 // Every error names the file, line and key. Keys are documented in jobs/README.md.
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -46,13 +47,20 @@ struct ReferenceSpec {
 
 enum class BasePressure { kNone, kVacuum, kValue };
 
+// "auto" (the default of steady_euler, influence_mach, compressibility_axis): resolved per body
+// and Mach number from the geometry and flow (engine/method_defaults.h), the choice and its
+// reason recorded in the results.
 struct MethodSpec {
-  std::string model = "linear";
+  std::string model = "unified";
+  // The linearised tangency condition (engine LinearBoundaryCondition): "tangency" (exact
+  // tangency, the default), "mass-flux" (PAN AIR, MachLine) or "radial" (classical v_r = U tan σ).
+  std::string boundary_condition = "tangency";
   // The linear problem's compressibility axis (the Mach cones' axis; docs/steady-linear.md,
   // "Compressibility axis"): "body" (x̂), "nose" (a bent nose's own axis; x̂ on other bodies),
   // "vector" (compressibility_direction, body axes), each one matrix per Mach number for every
   // flow angle; or "wind" (each case's free stream, one matrix per case). Not "body": steady only.
-  std::string compressibility_axis = "body";
+  // "auto": "nose" on a bent nose in steady jobs, else "body".
+  std::string compressibility_axis = "auto";
   std::array<double, 3> compressibility_direction{1.0, 0.0, 0.0};
   // The two triangles of each planar quad share one source strength (engine/planar_quads.h);
   // false: every triangle its own (for discretisation studies).
@@ -74,10 +82,11 @@ struct MethodSpec {
   std::string k_mapping = "equivalent";
   bool rotationality = true;
   double min_cone_angle_deg = 0.5;
-  std::string steady_euler = "cone";
+  std::string steady_euler = "auto";  // "auto": shock-expansion where K = M tan δ_max >= 1.4
   // With equivalent_mach = "local": the Mach number of each influence pair, the source's
-  // ("source") or the control point's ("receiver", steady only).
-  std::string influence_mach = "source";
+  // ("source") or the control point's ("receiver", steady only); "auto": receiver in steady jobs
+  // where no panel is superinclined at M∞, else source.
+  std::string influence_mach = "auto";
 };
 
 // The harmonic problem ([motion]; docs/unsteady-linear.md). Active when any k > 0 or [motion]
@@ -132,6 +141,8 @@ struct Job {
 // [body] matters (`hypan mesh`); [flow] may be absent, and is still validated when present.
 enum class JobPurpose { kRun, kGeometry };
 
+// The job must be a regular file of at most kMaxJobFileBytes (not a device or a folder).
+inline constexpr std::uintmax_t kMaxJobFileBytes = std::uintmax_t{64} << 20;
 Job ParseJobFile(const std::string& path, JobPurpose purpose = JobPurpose::kRun);
 Job ParseJobText(const std::string& text, const std::string& source_name,
                  JobPurpose purpose = JobPurpose::kRun);

@@ -16,4 +16,9 @@ Job JobForBody(const Job& job, const BodyVariant& body);
 // Tags every row of r with the body's swept values.
 void TagBody(RunResult& r, const BodyVariant& body);
 
+// A row whose results are not all finite (e.g. a reference area of 1e-320, a mode of 1e300
+// amplitude) fails, naming the quantities; every failed row's results become NaN, so that no
+// reader takes them for values (JSON null, NaN in the HDF5 tables).
+void FailNonFinite(RunResult& r);
+
 }  // namespace hypan::batch

@@ -22,6 +22,10 @@ struct CellArray {
 };
 void WriteVtp(const engine::SurfaceMesh& mesh, const std::string& path, const std::vector<CellArray>& cell_arrays = {});
 
+// Before any work: `path` (given by `option`, e.g. "--cp") can be written — not empty, not an
+// existing folder or device, in an existing writable folder. Throws JobError naming both.
+void CheckOutputPath(const std::string& path, const std::string& option);
+
 // Writes `text` to `path` atomically (temporary file in the same folder, then rename).
 void WriteFileAtomically(const std::string& path, const std::string& text);
 

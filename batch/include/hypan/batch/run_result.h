@@ -64,6 +64,12 @@ struct DerivativeRow {
     double corrected_panels = 0, clamped_panels = 0;
   };
   std::optional<Unified> unified;
+  // The [method] options left to hypan ("auto") as resolved for this row, and why
+  // (engine/method_defaults.h): e.g. {"steady_euler", "shock-expansion", "K = ... >= 1.4"}.
+  struct MethodChoice {
+    std::string key, value, reason;
+  };
+  std::vector<MethodChoice> choices;
 };
 
 // Panel pressure coefficients of one case (panel models only), in the mesh's panel order.

@@ -13,11 +13,11 @@ namespace hypan::engine {
 
 // Everything a job's [body] table can say about a parametric body (jobs/README.md).
 struct BodySpec {
-  std::string kind = "cone";  // cone, frustum, ogive-cylinder, bent-nose, blunted-cone, blunted-ogive, mesh
+  std::string kind = "cone";  // cone, frustum, ogive-cylinder, cone-cylinder, bent-nose, blunted-cone, blunted-ogive, mesh
   double half_angle_deg = 0;
   double length = 1.0;            // cone, frustum, blunted-cone: axial length
   double nose_radius_ratio = 0;   // frustum: flat-nose radius / base radius, in [0, 1)
-  double nose_length = 0;         // ogive-cylinder, bent-nose; blunted-ogive: the sharp ogive's
+  double nose_length = 0;         // ogive-cylinder, cone-cylinder, bent-nose; blunted-ogive: the sharp ogive's
   double diameter = 0;
   double cylinder_length = 0;
   double nose_deflection_deg = 0;  // bent-nose, nose-up positive

@@ -37,12 +37,14 @@ struct HarmonicInfluence {
 // With β² = mach² - 1 and M = time_mach, φ = ψ e^{-iλx} gives λ = kM²/β² and the kernel
 // cos(μR)/R with μ = kM sqrt(M² - β²)/β² (both the classical values when M = mach).
 // `panel_mach`: per source panel, as in AssembleSteadyInfluence; λ and μ then follow each source's
-// own Mach number (and time_mach, if given).
+// own Mach number (and time_mach, if given). `receiver_mach`: per control point instead, every
+// source of row i in a frame at M_i with row i's λ and μ (as the steady receiver form); a source
+// superinclined at M_i throws SuperinclinedError.
 HarmonicInfluence AssembleHarmonicInfluence(const Panels& panels, std::span<const char> active, double mach,
                                             LinearBoundaryCondition bc, double k_per_length,
                                             const kernels::HarmonicKernelOptions& kernel = {},
                                             DodMethod method = DodMethod::kEmbreeBvh, double time_mach = 0,
-                                            std::span<const double> panel_mach = {});
+                                            std::span<const double> panel_mach = {}, bool receiver_mach = false);
 
 // The phase rate λ and oscillation rate μ above, per unit length.
 struct HarmonicRates {
