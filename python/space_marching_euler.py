@@ -36,7 +36,9 @@ Validation (docs/validation/euler-incidence.md, python/data/euler_incidence.json
   -1.38 / -0.42 / -0.11 %, Richardson 80/160 -0.007 %; x_cp/L within 0.05 %.
 - 3-cal ogive + cylinder at M 3, grids 40x12 / 80x24 / 160x48: CN_alpha 2.306 / 2.319 / 2.322
   (nose alone), 3.132 / 3.174 / 3.190 (+4 cal), 2.821 / 2.858 / 2.886 (+10 cal): the two finest
-  within 0.1 / 0.5 / 1.0 %; convergence is slow on long cylinders (x_cp at +10 cal +-0.05 cal).
+  within 0.1 / 0.5 / 1.0 %; a 320x48 march gives 2.323 / 3.193 / 2.892 (Richardson 2.324 / 3.195 /
+  2.896), x_cp at +10 cal 1.538 (Richardson 1.543). M 4.24, 6, 10 and the cone nose converge as
+  well; M 2 and the 5-cal ogive do NOT beyond ~2 cal of cylinder (2-4 % per grid doubling).
 - alpha 0.5 -> 1 deg changes CN/alpha by <= 0.3 %; x0 1e-2 -> 1e-3 -> 1e-4 by 0.08 % / 0.
 """
 import argparse

@@ -344,6 +344,7 @@ def ckem(hypan, out, tmp, md):
 EULER_TABLE = ROOT / "python" / "data" / "euler_incidence.json"
 AFTERBODY_MESHES = ((80, 32), (160, 32))  # half bodies; the finer has twice the axial stations
 AFTERBODY_CYLINDERS = (0, 2, 4, 6, 10)
+REFERENCE_CONVERGED = 0.015  # the Euler table's two finest grids within 1.5 %: a converged reference
 
 
 def afterbody(hypan, out, tmp, md):
@@ -382,20 +383,26 @@ def afterbody(hypan, out, tmp, md):
         curve = []
         for c in cyls:
             e, h, h2 = rows[float(c)], results[1][float(c)], results[0][float(c)]
+            grids = e["cn_alpha_grids"]
+            converged = abs(grids[-1] / grids[-2] - 1) <= REFERENCE_CONVERGED
             if h["status"] != "ok":
                 md.append(f"| {nose} {f:g} | {mach:g} | {c:g} | {e['cn_alpha']:.3f} | failed: {h['message'][:60]} | | | | |")
                 continue
             dcn, dx, mesh = pct(h["CN_alpha"], e["cn_alpha"]), h["xcp"] - e["xcp_calibers"], pct(h2["CN_alpha"], h["CN_alpha"])
-            worst_cn = dcn if abs(dcn) > abs(worst_cn) else worst_cn
-            worst_x = dx if abs(dx) > abs(worst_x) else worst_x
+            if converged:  # an unconverged reference is shown, not counted
+                worst_cn = dcn if abs(dcn) > abs(worst_cn) else worst_cn
+                worst_x = dx if abs(dx) > abs(worst_x) else worst_x
             worst_mesh = max(worst_mesh, abs(mesh))
             curve.append((c, e["cn_alpha"], h["CN_alpha"], e["xcp_calibers"], h["xcp"]))
-            md.append(f"| {nose} {f:g} | {mach:g} | {c:g} | {e['cn_alpha']:.3f} | {h['CN_alpha']:.3f} ({dcn:+.1f} %) | "
+            md.append(f"| {nose} {f:g} | {mach:g} | {c:g} | {e['cn_alpha']:.3f}{'' if converged else ' †'} | "
+                      f"{h['CN_alpha']:.3f} ({dcn:+.1f} %) | "
                       f"{mesh:+.1f} % | {e['xcp_calibers']:.2f} | {h['xcp']:.2f} ({dx:+.2f}) | "
                       f"{h.get('method', {}).get('influence_mach', '')} |")
         summary.append((f"{nose} {f:g}, M {mach:g}", worst_cn, worst_x, worst_mesh))
         fig_rows.append((f"{nose} {f:g}, M {mach:g}", curve))
-    md.append("")
+    md += ["", f"† the Euler reference itself is not converged there (its two finest grids differ by more than "
+           f"{100 * REFERENCE_CONVERGED:g} %; M 2 and the 5-caliber ogive beyond about 2 calibers, where its grid across the "
+           "cylinder's shock layer is too coarse): shown, not counted in the summary.", ""]
     if fig_rows:
         fig, axes = plt.subplots(1, 2, figsize=(11, 4.2))
         for k, (label, curve) in enumerate(fig_rows):
@@ -483,7 +490,7 @@ def main():
         md.append(f"| {sigma} deg cone | CNq+CNad, Cmq+Cmad | Brong's exact first-order theory | consistency | "
                   f"{w[1]:.2f} %, {w[2]:.2f} % | 10 % |")
     for (label, m, k), d in nose.items():
-        md.append(f"| {label} nose, M {m:g} (K = {k:.2f}) | CA, shock-expansion | exact axisymmetric Euler "
+        md.append(f"| {label}, M {m:g} (K = {k:.2f}) | CA, shock-expansion | exact axisymmetric Euler "
                   f"(python/axisymmetric_euler.py) | independent | {d:+.1f} % | 5 % where K >= 1.5 |")
     for alpha, defl, dl, dd, dh in devs:
         md.append(f"| CKEM body {alpha:g}, nose {alpha + defl:g} | CL, CD, Ch | CFL3D (paper Table 2) | independent | "

@@ -65,6 +65,13 @@ add_test(NAME python_cone_derivatives
 set_tests_properties(python_cone_derivatives PROPERTIES LABELS unit
                      PASS_REGULAR_EXPRESSION "wrote .*cone_cn_alpha.png")
 
+# The independent 3-D space-marching Euler reference (python/space_marching_euler.py): its coarse
+# self-check on a 10 deg cone at M 3 against the exact first-order cone theory (2 %, about 10 s).
+add_test(NAME python_euler_reference_self_test
+         COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/python/space_marching_euler.py --self-test
+                 --hypan $<TARGET_FILE:hypan>)
+set_tests_properties(python_euler_reference_self_test PROPERTIES LABELS validation)
+
 # The unified model's validation report (docs/validation/unified.md), regenerated into a temp
 # dir: every job it reads runs (about 25 s; not under the sanitizers).
 add_test(NAME python_unified_validation

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <unistd.h>
 #include <iostream>
+#include <new>
 #include <map>
 #include <memory>
 #include <numbers>
@@ -143,6 +144,8 @@ int WithInputErrors(const std::string& job_path, F body) {
     spdlog::error("{}: [body] {}: {}", job_path, e.field(), e.what());
   } catch (const std::filesystem::filesystem_error& e) {
     spdlog::error("{}", e.what());
+  } catch (const hypan::engine::ResourceLimitError& e) {
+    spdlog::error("{}: {}", job_path, e.what());
   }
   return kExitInput;
 }
@@ -363,6 +366,11 @@ int main(int argc, char** argv) {
     if (inspect_cmd->parsed()) return RunInspect(inspect);
     std::cout << app.help();
     return 0;
+  } catch (const std::bad_alloc&) {  // past the memory estimate (docs/reliability.md): no crash, a reason
+    spdlog::error("out of memory: the job needs more memory than the machine has (fewer panels, symmetry = \"half\", "
+                  "or [method] max_memory_gb to be refused before the work)");
+    if (g_mpi && g_mpi->size() > 1) g_mpi->Abort(kExitInternal);
+    return kExitInternal;
   } catch (const std::exception& e) {
     spdlog::error("internal error: {}", e.what());
     if (g_mpi && g_mpi->size() > 1) g_mpi->Abort(kExitInternal);  // the other ranks may wait in a barrier

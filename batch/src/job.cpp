@@ -29,7 +29,7 @@ const std::map<std::string, std::vector<std::string>>& ValidKeys() {
       {"method",
        {"model", "pressure", "base_pressure", "harmonic_tolerance", "harmonic_max_level", "equivalent_mach",
         "k_mapping", "rotationality", "min_cone_angle_deg", "steady_euler", "influence_mach", "compressibility_axis", "planar_quads",
-        "boundary_condition"}},
+        "boundary_condition", "max_memory_gb"}},
       {"motion", {"pivot", "rigid", "modes", "rate_normalization"}},
       {"output", {"cp", "store_cp"}},
   };
@@ -266,6 +266,16 @@ void ParseBody(const Reader& r, const toml::table& body, engine::BodySpec& spec,
   number("nose_radius", spec.nose_radius);
   integer("axial_panels", spec.axial_panels);
   integer("circumferential_panels", spec.circumferential_panels);
+  // Beyond this many triangles no machine holds the influence pairs (they grow with the square:
+  // 1e11 pairs, some 4 TB, at 4e6 panels), and the mesh alone takes gigabytes: refused at once.
+  constexpr double kMaxTriangles = 4e6;
+  if (2.0 * spec.axial_panels * spec.circumferential_panels > kMaxTriangles) {
+    const auto* n = body.get("axial_panels") ? body.get("axial_panels") : body.get("circumferential_panels");
+    r.Fail(n->source(), fmt::format("axial_panels x circumferential_panels = {} x {} gives {:.3g} triangles, more than "
+                                    "{:.0e}: the influence pairs grow with their square (docs/reliability.md)",
+                                    spec.axial_panels, spec.circumferential_panels,
+                                    2.0 * spec.axial_panels * spec.circumferential_panels, kMaxTriangles));
+  }
   if (const auto* n = body.get("base")) {
     const auto b = n->value<std::string>();
     if (!b || (*b != "closed" && *b != "open")) r.Fail(n->source(), "'base' must be \"closed\" or \"open\"");
@@ -521,6 +531,10 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
       } else {
         choice("compressibility_axis", {"auto", "body", "nose", "wind"}, job.method.compressibility_axis);
       }
+    }
+    if (const auto* n = method->get("max_memory_gb")) {
+      job.method.max_memory_gb = r.Number(*n, "max_memory_gb");
+      if (!(job.method.max_memory_gb > 0)) r.Fail(n->source(), "'max_memory_gb' must be > 0");
     }
     if (const auto* n = method->get("rotationality")) {
       if (!n->is_boolean()) r.Fail(n->source(), "'rotationality' must be true or false");

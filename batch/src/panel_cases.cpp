@@ -7,6 +7,8 @@
 #include <set>
 #include <numbers>
 
+#include <unistd.h>
+
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -72,6 +74,14 @@ int MotionIndex(const std::vector<engine::MotionField>& motions, const std::stri
   for (std::size_t i = 0; i < motions.size(); ++i)
     if (motions[i].name == name) return static_cast<int>(i);
   return -1;
+}
+
+// [method] max_memory_gb, or 80 % of the machine's physical memory (the rest for the system, the
+// job's other arrays and the other processes of a sweep's node).
+double MemoryLimitBytes(const MethodSpec& m) {
+  if (m.max_memory_gb > 0) return m.max_memory_gb * 1e9;
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  return pages > 0 && page > 0 ? 0.8 * static_cast<double>(pages) * static_cast<double>(page) : 0;
 }
 
 engine::LinearBoundaryCondition BoundaryConditionOf(const std::string& name) {
@@ -149,6 +159,7 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
   opt.gamma = job.flow.gamma;
   opt.planar_quads = job.method.planar_quads;
   opt.boundary_condition = BoundaryConditionOf(job.method.boundary_condition);
+  opt.memory_limit_bytes = MemoryLimitBytes(job.method);
   const int base = ComponentIndex(panels, "base");
   const bool base_loads = job.method.base_pressure != BasePressure::kNone && base >= 0;
   const std::vector<bool> include = engine::ForebodyComponents(panels, base_loads);

@@ -79,6 +79,27 @@ GroupResult RunGroup(const Job& job, const BodyVariant& body, const Group& g,
   return out;
 }
 
+// Why a part file read back for group g cannot be merged ("" when it can): every case of the group
+// in order, at the group's Mach number and k, one derivatives row, and (panel models keeping Cp)
+// one Cp row per case.
+std::string PartProblem(const GroupResult& part, const Job& job, const Group& g, const BodyVariant& body) {
+  const std::vector<std::pair<double, double>> angles = job.flow.AnglesOf(g.mach, g.k);
+  if (part.cases.size() != angles.size())
+    return fmt::format("{} cases where the group has {}", part.cases.size(), angles.size());
+  for (std::size_t c = 0; c < angles.size(); ++c) {
+    const CaseResult& r = part.cases[c];
+    if (r.mach != g.mach || r.k != g.k || r.alpha_deg != angles[c].first || r.beta_deg != angles[c].second ||
+        r.body != body.values)
+      return fmt::format("case {} is (M {}, k {}, alpha {}, beta {}), not the group's", c, r.mach, r.k, r.alpha_deg,
+                         r.beta_deg);
+  }
+  if (part.derivatives.size() != 1 || part.derivatives[0].mach != g.mach || part.derivatives[0].k != g.k)
+    return fmt::format("{} derivatives rows where the group has 1", part.derivatives.size());
+  if (!IsConeModel(job.method.model) && job.output.store_cp && part.cp.size() != angles.size())
+    return fmt::format("{} Cp rows for {} cases", part.cp.size(), angles.size());
+  return "";
+}
+
 // Groups run side by side (one thread each) when each is too small to use the threads well:
 // a single process (MPI members claim from a shared counter on the main thread only), several
 // groups, and a panel model on few panels or a cone model.
@@ -236,10 +257,27 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
   std::vector<std::size_t> pending;
   for (std::size_t i = 0; i < groups.size(); ++i) {
     if (!mine(i)) continue;
-    if (fs::exists(part_of(i)))
-      ++outcome.groups_resumed;
-    else
-      pending.push_back(i);
+    if (fs::exists(part_of(i))) {
+      // A part is merged only when it reads back whole and matches its group; a corrupt or
+      // foreign one is said, removed and recomputed (never found only at the merge).
+      std::string problem;
+      try {
+        done[i] = ReadGroupPart(part_of(i));
+        problem = PartProblem(done[i], job, groups[i], bodies[groups[i].body]);
+      } catch (const std::exception& e) {
+        problem = e.what();
+      }
+      if (problem.empty()) {
+        have[i] = true;
+        ++outcome.groups_resumed;
+        continue;
+      }
+      if (opt.log) opt.log(fmt::format("part {} cannot be used ({}): computing it again", part_of(i), problem));
+      done[i] = {};
+      std::error_code ec;
+      fs::remove(part_of(i), ec);
+    }
+    pending.push_back(i);
   }
   barrier();  // every member has the same pending list before any part is written
   if (outcome.groups_resumed && opt.log)
@@ -308,12 +346,19 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
   bool all = true;
   for (std::size_t i = 0; i < groups.size(); ++i) {
     if (have[i]) continue;
-    if (fs::exists(part_of(i))) {
-      done[i] = ReadGroupPart(part_of(i));
-      have[i] = true;
-    } else {
-      all = false;
+    std::string problem = "missing";
+    if (fs::exists(part_of(i))) {  // another member's or slice's part: checked like this member's
+      try {
+        done[i] = ReadGroupPart(part_of(i));
+        problem = PartProblem(done[i], job, groups[i], bodies[groups[i].body]);
+      } catch (const std::exception& e) {
+        problem = e.what();
+      }
+      if (!problem.empty() && opt.log)
+        opt.log(fmt::format("part {} cannot be used ({}): left for a run that computes it again", part_of(i), problem));
     }
+    have[i] = problem.empty();
+    all = all && have[i];
   }
   if (opt.shards > 1 && !all) {
     std::size_t missing = 0;

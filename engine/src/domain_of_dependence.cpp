@@ -1,5 +1,8 @@
 #include "hypan/engine/domain_of_dependence.h"
 
+#include <atomic>
+#include <exception>
+
 #include <algorithm>
 #include <cstdint>
 #include <cmath>
@@ -245,20 +248,38 @@ double DomainOfDependence::tolerance() const { return impl_->tol; }
 DodResult DomainOfDependence::Query(std::span<const Eigen::Vector3d> points) const {
   const Impl& s = *impl_;
   std::vector<std::vector<int>> per_point(points.size());
+  // An exception may not leave an OpenMP region (std::terminate): the first one (an allocation
+  // failure on a problem too large) is kept and rethrown after it.
+  std::exception_ptr failure;
+  std::atomic<bool> failed{false};
 #pragma omp parallel
   {
-    std::vector<std::uint64_t> marks((s.a.size() + 63) / 64, 0);  // per-thread hit bitmap
+    std::vector<std::uint64_t> marks;
+    try {
+      marks.assign((s.a.size() + 63) / 64, 0);  // per-thread hit bitmap
+    } catch (...) {
+#pragma omp critical(hypan_dod_failure)
+      if (!failure) failure = std::current_exception();
+      failed = true;
+    }
 #pragma omp for schedule(dynamic, 16)
     for (std::size_t i = 0; i < points.size(); ++i) {
-      if (s.a.empty()) continue;
-      const Eigen::Vector3d w = s.wind * points[i];
-      const MachCone cone = MachCone::Upstream({w.x(), w.y(), w.z()}, s.B, s.tol);
-      if (s.method == DodMethod::kEmbreeBvh)
-        s.QueryBvh(cone, marks, per_point[i]);
-      else
-        s.QueryBrute(cone, per_point[i]);
+      if (s.a.empty() || failed) continue;
+      try {
+        const Eigen::Vector3d w = s.wind * points[i];
+        const MachCone cone = MachCone::Upstream({w.x(), w.y(), w.z()}, s.B, s.tol);
+        if (s.method == DodMethod::kEmbreeBvh)
+          s.QueryBvh(cone, marks, per_point[i]);
+        else
+          s.QueryBrute(cone, per_point[i]);
+      } catch (...) {
+#pragma omp critical(hypan_dod_failure)
+        if (!failure) failure = std::current_exception();
+        failed = true;
+      }
     }
   }
+  if (failure) std::rethrow_exception(failure);
   DodResult r;
   r.offsets.reserve(points.size() + 1);
   std::size_t total = 0;

@@ -37,6 +37,32 @@ Eigen::Vector3d TangencyVector(LinearBoundaryCondition bc, const Eigen::Vector3d
   return n;
 }
 
+double EstimateInfluencePairs(const Panels& p, std::span<const char> active, double mach, DodMethod method,
+                              std::size_t samples) {
+  std::vector<Eigen::Vector3d> points;
+  std::size_t n_active = 0;
+  for (std::size_t i = 0; i < p.count; ++i) n_active += active[i] != 0;
+  if (n_active == 0) return 0;
+  const std::size_t stride = std::max<std::size_t>(1, n_active / std::max<std::size_t>(samples, 1));
+  for (std::size_t i = 0, k = 0; i < p.count; ++i)
+    if (active[i] && k++ % stride == 0) points.push_back(p.Centroid(i));
+  const DomainOfDependence dod(p, FreeStream{mach, 0.0, 0.0}, method);
+  double found = static_cast<double>(dod.Query(points).panels.size());
+  if (p.mirror_y) found += static_cast<double>(dod.QueryMirrorImages(points).panels.size());
+  return found / static_cast<double>(points.size()) * static_cast<double>(n_active);
+}
+
+void CheckInfluenceMemory(double pairs, double bytes_per_pair, double limit_bytes, const char* what) {
+  const double needed = pairs * bytes_per_pair;
+  if (limit_bytes > 0 && needed > limit_bytes)
+    throw ResourceLimitError(
+        fmt::format("the {} needs about {:.3g} GB ({:.3g} influence pairs at {:g} bytes each), over the memory limit "
+                    "of {:.3g} GB: use fewer panels (the pairs grow with their square), symmetry = \"half\", or raise "
+                    "[method] max_memory_gb",
+                    what, needed / 1e9, pairs, bytes_per_pair, limit_bytes / 1e9),
+        needed, limit_bytes);
+}
+
 InfluencePattern BuildInfluencePattern(const Panels& p, std::span<const char> active, double mach,
                                        DodMethod method) {
   const std::size_t n = p.count;

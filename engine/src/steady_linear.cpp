@@ -88,6 +88,9 @@ SteadyLinearModel::SteadyLinearModel(const Panels& panels, double mach, const St
         admissible);
   }
 
+  if (options.memory_limit_bytes > 0)
+    CheckInfluenceMemory(EstimateInfluencePairs(p, active_, dod_mach_, options.dod), kSteadyBytesPerPair,
+                         options.memory_limit_bytes, "steady model");
   InfluenceMatrices m =
       AssembleSteadyInfluence(p, active_, dod_mach_, options.boundary_condition, options.dod, options.panel_mach,
                               options.receiver_mach);

@@ -33,6 +33,9 @@ UnsteadyLinearModel::UnsteadyLinearModel(const SteadyLinearModel& steady, double
                      "the harmonic method supports exact tangency and radial velocity; the mass-flux form "
                      "would need the unsteady density term");
   const Panels& p = steady.panels();
+  if (steady_options_.memory_limit_bytes > 0)  // beside the steady model, which holds its own share
+    CheckInfluenceMemory(static_cast<double>(steady.statistics().nonzeros), kSteadyBytesPerPair + kHarmonicBytesPerPair,
+                         steady_options_.memory_limit_bytes, "harmonic model");
   influence_ = AssembleHarmonicInfluence(p, active_, steady.DomainMach(), steady_options_.boundary_condition, k / ref_length,
                                          options.kernel, steady_options_.dod, options.time_mach,
                                          steady_options_.panel_mach, steady_options_.receiver_mach);

@@ -664,6 +664,84 @@ class Cli(unittest.TestCase):
         self.assertEqual(p.returncode, 2)
         self.assertIn("not found", p.stderr)
 
+    def test_mutated_job_files_never_crash_or_hang(self):
+        # A fixed-seed fuzz of a small job: lines dropped, duplicated or swapped, values replaced by
+        # hostile ones, bytes flipped, the file truncated. Every run must end by itself with a
+        # documented exit code (no signal, no internal error), stdout valid JSON when it ran.
+        import random
+        base = ('[body]\nkind = "ogive-cylinder"\nnose_length = 2\ndiameter = 1\ncylinder_length = 1\n'
+                'axial_panels = 8\ncircumferential_panels = 8\nsymmetry = "half"\n[flow]\nmach = [2, 6]\n'
+                'alpha_deg = [0, 2]\n[reference]\nmoment_center = [1, 0, 0]\n[method]\npressure = "isentropic"\n')
+        hostile = ['0', '-1', '1e308', '-1e308', 'nan', 'inf', '1e-320', 'true', '"x"', '[]', '{}', '[1, "a"]',
+                   '{start = 0, stop = 1e9, step = 1e-9}', '{start = 1, stop = 0, count = 3}', '""', '3.5', '100001']
+        rng = random.Random(20261218)
+        for trial in range(160):
+            lines = base.splitlines()
+            for _ in range(rng.randint(1, 3)):
+                i = rng.randrange(len(lines))
+                op = rng.randrange(5)
+                if op == 0:
+                    del lines[i]
+                elif op == 1:
+                    lines.insert(i, lines[i])
+                elif op == 2 and "=" in lines[i]:
+                    lines[i] = lines[i].split("=")[0] + "= " + rng.choice(hostile)
+                elif op == 3:
+                    j = rng.randrange(len(lines))
+                    lines[i], lines[j] = lines[j], lines[i]
+                elif lines[i]:
+                    k = rng.randrange(len(lines[i]))
+                    lines[i] = lines[i][:k] + chr(rng.choice([0, 7, 34, 61, 91, 93, 255, 0x2603])) + lines[i][k + 1:]
+            text = "\n".join(lines) + "\n"
+            if rng.random() < 0.1:
+                text = text[:rng.randrange(len(text))]
+            name = self.write_job(text)
+            p = run("run", name, "--json")
+            self.assertIn(p.returncode, (0, 2, 3, 4), f"trial {trial}: {text!r}\n{p.stderr}")
+            if p.returncode in (0, 4):
+                json.loads(p.stdout)
+            else:
+                self.assertEqual(p.stdout, "", f"trial {trial}")
+
+    def test_bad_parts_are_recomputed_not_merged(self):
+        import h5py
+        job = ('[body]\nkind = "cone"\nhalf_angle_deg = 10\naxial_panels = 8\ncircumferential_panels = 8\n'
+               'symmetry = "half"\n[flow]\nmach = [2, 3, 4, 5]\nalpha_deg = ALPHA\n')
+        name = self.write_job(job.replace("ALPHA", "[0, 2]"))
+        other = self.write_job(job.replace("ALPHA", "[0]"))
+        with tempfile.TemporaryDirectory() as d:
+            ref, out, foreign = Path(d) / "ref.h5", Path(d) / "out.h5", Path(d) / "foreign.h5"
+            self.assertEqual(run("run", name, "--out", str(ref), "--quiet").returncode, 0)
+            # half the groups as parts (a job-array slice), then one corrupt and one from another job
+            self.assertEqual(run("run", name, "--out", str(out), "--shard", "0/2", "--quiet").returncode, 0)
+            self.assertEqual(run("run", other, "--out", str(foreign), "--shard", "0/2", "--quiet").returncode, 0)
+            parts = sorted((Path(str(out) + ".parts")).glob("group_*.h5"))
+            self.assertEqual(len(parts), 2)
+            parts[0].write_bytes(b"\x89HDF\r\n\x1a\n" + bytes(200))  # an HDF5 signature and nothing else
+            parts[1].write_bytes((Path(str(foreign) + ".parts") / parts[1].name).read_bytes())  # 1 case, not 2
+            p = run("run", name, "--out", str(out), "--resume")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertEqual(p.stderr.count("cannot be used"), 2, p.stderr)
+            with h5py.File(ref) as a, h5py.File(out) as b:
+                self.assertEqual(b["meta"].attrs["complete"], "true")
+                self.assertEqual(a["cases"][...].tolist(), b["cases"][...].tolist())
+
+    def test_too_large_a_problem_is_refused_before_the_work(self):
+        body = '[body]\nkind = "ogive-cylinder"\nnose_length = 3\ndiameter = 1\ncylinder_length = 7\n'
+        # over the memory limit: refused with the estimate and the limit, exit 2, nothing on stdout
+        p = run("run", self.write_job(body + 'axial_panels = 60\ncircumferential_panels = 24\n[flow]\nmach = 2\n'
+                                             '[method]\nmax_memory_gb = 0.001\n'), "--json")
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertEqual(p.stdout, "")
+        self.assertIn("GB", p.stderr)
+        self.assertIn("max_memory_gb", p.stderr)
+        # beyond any machine: refused at the key's line at once
+        name = self.write_job(body + 'axial_panels = 100000\ncircumferential_panels = 32\n[flow]\nmach = 2\n')
+        p = run("run", name)
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertIn(f"{name}:6:", p.stderr)
+        self.assertIn("triangles", p.stderr)
+
     def test_small_input_messages(self):
         name = self.write_job(self.SMALL_JOB.replace("axial_panels = 6", "axial_panels = true"))
         p = run("mesh", name)

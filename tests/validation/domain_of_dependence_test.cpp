@@ -3,12 +3,15 @@
 #include "hypan/engine/domain_of_dependence.h"
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include <gtest/gtest.h>
 
 #include "hypan/engine/bodies.h"
 #include "hypan/engine/errors.h"
+#include "hypan/engine/influence_assembly.h"
+#include "hypan/engine/steady_linear.h"
 #include "hypan/kernels/mach_cone.h"
 #include "support/test_bodies.h"
 
@@ -198,6 +201,41 @@ TEST(DomainOfDependence, MirrorImagesOfAHalfBody) {
     const std::vector<int> got(all.Of(k).begin(), all.Of(k).end());
     EXPECT_EQ(got, expect) << k;
   }
+}
+
+}  // namespace
+}  // namespace hypan::engine
+
+namespace hypan::engine {
+namespace {
+
+// The memory guard's pair estimate (a strided sample of 256 control points' Mach cones) against the
+// pairs the assembly stores: measured 2.0-2.5 % low on these bodies (full and half); guard 10 %. A
+// model over the limit is refused before any pair is stored, naming the estimate and the limit.
+TEST(DomainOfDependence, InfluencePairEstimateAndMemoryLimit) {
+  for (const bool half : {false, true}) {
+    const Panels p = MakePanels(MakeBody(testing_support::OgiveCylinder(3.0, 1.0, 4.0, 60, 24, half)));
+    const std::vector<char> active = ActiveFlags(p, {"base"});
+    for (const double mach : {1.5, 3.0}) {
+      const InfluencePattern pat = BuildInfluencePattern(p, active, mach, DodMethod::kEmbreeBvh);
+      const double stored = static_cast<double>(pat.direct.panels.size() + pat.mirrored.panels.size());
+      const double estimate = EstimateInfluencePairs(p, active, mach);
+      std::printf("  %s body, M %.1f: %.0f pairs, estimate %.0f\n", half ? "half" : "full", mach, stored, estimate);
+      EXPECT_NEAR(estimate / stored, 1.0, 0.1);
+    }
+  }
+  const Panels p = MakePanels(MakeBody(testing_support::OgiveCylinder(3.0, 1.0, 4.0, 30, 16, true)));
+  SteadyLinearOptions o;
+  o.memory_limit_bytes = 1e3;
+  try {
+    SteadyLinearModel(p, 2.0, o);
+    ADD_FAILURE() << "not refused";
+  } catch (const ResourceLimitError& e) {
+    EXPECT_GT(e.needed_bytes(), e.limit_bytes());
+    EXPECT_NE(std::string(e.what()).find("max_memory_gb"), std::string::npos);
+  }
+  o.memory_limit_bytes = 1e12;
+  EXPECT_NO_THROW(SteadyLinearModel(p, 2.0, o));
 }
 
 }  // namespace

@@ -87,6 +87,9 @@ struct MethodSpec {
   // ("source") or the control point's ("receiver", steady only); "auto": receiver in steady jobs
   // where no panel is superinclined at M∞, else source.
   std::string influence_mach = "auto";
+  // Memory limit of one model's influence pairs [GB], estimated before they are stored; 0: 80 %
+  // of the machine's physical memory (engine::SteadyLinearOptions::memory_limit_bytes).
+  double max_memory_gb = 0;
 };
 
 // The harmonic problem ([motion]; docs/unsteady-linear.md). Active when any k > 0 or [motion]

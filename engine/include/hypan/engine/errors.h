@@ -38,6 +38,19 @@ class NumericalError : public std::runtime_error {
 
 namespace hypan::engine {
 
+// A problem too large for the memory limit, refused before its allocations: the estimate and the
+// limit in bytes.
+class ResourceLimitError : public std::runtime_error {
+ public:
+  ResourceLimitError(const std::string& message, double needed_bytes, double limit_bytes)
+      : std::runtime_error(message), needed_bytes_(needed_bytes), limit_bytes_(limit_bytes) {}
+  double needed_bytes() const { return needed_bytes_; }
+  double limit_bytes() const { return limit_bytes_; }
+
+ private:
+  double needed_bytes_, limit_bytes_;
+};
+
 // A panel or cone lies outside the free-stream Mach cone, where linear theory has no solution.
 class SuperinclinedError : public std::runtime_error {
  public:

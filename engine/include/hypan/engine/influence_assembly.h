@@ -42,6 +42,21 @@ struct InfluencePattern {
 InfluencePattern BuildInfluencePattern(const Panels& panels, std::span<const char> active, double mach,
                                        DodMethod method);
 
+// The number of influence pairs (direct and, for a half body, mirrored) estimated from the Mach
+// cones of a strided sample of `samples` active control points, before any pair is stored: the
+// memory of a problem grows with its pairs (docs/reliability.md).
+double EstimateInfluencePairs(const Panels& panels, std::span<const char> active, double mach,
+                              DodMethod method = DodMethod::kEmbreeBvh, std::size_t samples = 256);
+
+// Bytes per influence pair while a model is assembled and factored, counted from its arrays:
+// steady, the domain-of-dependence list and the pattern's column (4 + 4), three matrices (3 × 8)
+// and the factor's copy (8); harmonic, the same pattern with four complex arrays (4 × 16) and the
+// complex factor (16), beside the steady model it is built on.
+inline constexpr double kSteadyBytesPerPair = 40, kHarmonicBytesPerPair = 88;
+
+// Throws ResourceLimitError naming both when pairs × bytes_per_pair exceeds limit_bytes (0: no limit).
+void CheckInfluenceMemory(double pairs, double bytes_per_pair, double limit_bytes, const char* what);
+
 // `active[j]` == 0 marks panels without singularities or control points (the base): their rows
 // hold a unit diagonal only, their columns nothing. Throws SuperinclinedError if an active
 // panel is not subinclined at this Mach number (the caller normally checks first).

@@ -63,6 +63,9 @@ struct SteadyLinearOptions {
   // The two triangles of each planar quad carry one source strength (planar_quads.h): off only
   // to study the triangle-by-triangle discretisation.
   bool planar_quads = true;
+  // Memory limit [bytes] of a model's influence pairs, estimated before they are stored
+  // (EstimateInfluencePairs); over it the constructors throw ResourceLimitError. 0: no limit.
+  double memory_limit_bytes = 0;
 };
 
 // One flow condition on the surface. Passive panels hold Cp = 0 and zero derivatives.
