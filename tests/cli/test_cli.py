@@ -14,8 +14,13 @@ HYPAN = sys.argv[1]
 SOURCE = Path(sys.argv[2])
 
 
-def run(*args):
-    return subprocess.run([HYPAN, *args], capture_output=True, text=True, timeout=120)
+def run(*args, timeout=120):
+    return subprocess.run([HYPAN, *args], capture_output=True, text=True, timeout=timeout)
+
+
+# The example jobs are real missile cases (the default job: 8 Mach numbers with the harmonic k -> 0
+# problem, about 20 s in Release); under the sanitizers they run several times slower.
+EXAMPLE_JOB_TIMEOUT = 900
 
 
 class Cli(unittest.TestCase):
@@ -73,7 +78,7 @@ class Cli(unittest.TestCase):
         self.assertIn("40.68", p.stderr)
 
     def test_default_job_json(self):
-        p = run("run", str(SOURCE / "jobs" / "default.toml"), "--json")
+        p = run("run", str(SOURCE / "jobs" / "default.toml"), "--json", timeout=EXAMPLE_JOB_TIMEOUT)
         self.assertEqual(p.returncode, 0, p.stderr)
         j = json.loads(p.stdout)
         self.assertGreater(len(j["cases"]), 0)
@@ -88,7 +93,7 @@ class Cli(unittest.TestCase):
             p = run("mesh", str(job), "--json")
             self.assertEqual(p.returncode, 0, f"{job}: {p.stderr}")
             if "[flow]" in job.read_text() and "# tests: mesh only" not in job.read_text():
-                p = run("run", str(job))
+                p = run("run", str(job), timeout=EXAMPLE_JOB_TIMEOUT)
                 # 4: finished, some cases failed on purpose (e.g. linear theory past superinclination)
                 self.assertIn(p.returncode, (0, 4), f"{job}: {p.stderr}")
                 if p.returncode == 4:
