@@ -6,7 +6,8 @@ add_library(hypan_kernels STATIC
   src/supersonic_influence_batch.cpp
   src/superinclined_influence.cpp
 )
-# libmvec vector atan2/log1p for the batched kernel (design/toolchain.md §6): no errno, no traps,
+# libmvec vector atan2/log1p for the batched kernel (GCC 12 calls them only with these flags and simd
+# declarations; checked with nm for the _ZGV symbols): no errno, no traps,
 # IEEE otherwise (no -ffast-math).
 set_source_files_properties(src/supersonic_influence_batch.cpp PROPERTIES
   COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-fopenmp-simd")

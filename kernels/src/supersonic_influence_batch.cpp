@@ -1,5 +1,5 @@
 // Compiled with -fno-math-errno -fno-trapping-math -fopenmp-simd (kernels/CMakeLists.txt) so that
-// GCC calls libmvec's vector atan2 and log1p (design/toolchain.md §6); IEEE semantics otherwise.
+// GCC calls libmvec's vector atan2 and log1p; IEEE semantics otherwise.
 #include <math.h>
 
 extern "C" {

@@ -5,7 +5,7 @@
 // i -> j (A_ij != 0) are the diagonal blocks; each gets a dense LU and the system is solved by
 // block forward substitution. The symbolic analysis (components, their order) depends only on
 // the pattern and is reused when the values change; the factorization is reused for any number
-// of right-hand sides (design/method.md section 5). Real (steady) and complex (harmonic) values;
+// of right-hand sides (docs/solver.md). Real (steady) and complex (harmonic) values;
 // transposed solves for adjoint problems.
 #include <complex>
 #include <cstddef>

@@ -2,7 +2,7 @@
 // Harmonic (oscillatory) supersonic source influence of a flat triangle: the real integral
 //   Ψ(P) = ∫∫_{panel ∩ cone} cos(μR)/R dS,   μ = k M / β²  (k on the length unit, R physical),
 // and its gradient ∇_P Ψ (finite part). The complex kernel of the frequency-domain equation
-// (paper Eq. 17, design/method.md §1.1) is cos(μR)/R · exp(-iλ(x_P - x_Q)), λ = k M²/β²; the
+// (paper Eq. 17) is cos(μR)/R · exp(-iλ(x_P - x_Q)), λ = k M²/β²; the
 // panel method carries the phase exp(iλ x_Q) in its source basis (docs/unsteady-linear.md), so
 // only Ψ is integrated here.
 //

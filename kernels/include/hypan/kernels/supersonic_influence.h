@@ -1,8 +1,7 @@
 #pragma once
 // Steady linear supersonic influence integrals of a flat triangular panel on a point P: the
-// constant-source integral H1 and the doublet integral hH3 (docs: shared/design/method.md §1.3,
-// §2.3-2.4, re-derived and verified against a quadrature oracle in
-// tests/unit/supersonic_influence_test.cpp).
+// constant-source integral H1 and the doublet integral hH3 (docs/influence.md; derived and verified
+// against a quadrature oracle in tests/unit/supersonic_influence_test.cpp).
 //
 // Physical wind axes (x along the free stream), B = sqrt(M^2 - 1). The integration region is the
 // part of the panel inside the upstream Mach cone of P, the same set as PointInCone with
