@@ -41,6 +41,24 @@ def taylor_maccoll(mach, cone, g=GAMMA):
     return ts, field(ts, True)
 
 
+def conical_state(mach, ts, tm, th, g=GAMMA):
+    """The cone's conical flow at polar angles th (from the apex) inside its shock angle ts, per unit
+    free-stream speed (rho_inf = 1): (inside, u, v, rho, p) with u, v, rho, p for th[inside] only;
+    u along the axis, v radial."""
+    h0 = 0.5 + 1 / ((g - 1) * mach * mach)  # total enthalpy / U^2
+    pinf = 1 / (g * mach * mach)
+    inside = th < ts
+    t = np.clip(th[inside], tm.t_events[0][0], ts)
+    vr, vt = tm.sol(t)
+    vmax = np.sqrt(2 * h0)
+    mn1 = mach * np.sin(ts)
+    entropy = pinf * (1 + 2 * g / (g + 1) * (mn1**2 - 1)) / ((g + 1) * mn1**2 / ((g - 1) * mn1**2 + 2))**g
+    enthalpy = h0 - 0.5 * (vr**2 + vt**2) * vmax**2
+    rho = ((g - 1) / g * enthalpy / entropy)**(1 / (g - 1))
+    return (inside, (vr * np.cos(t) - vt * np.sin(t)) * vmax, (vr * np.sin(t) + vt * np.cos(t)) * vmax, rho,
+            entropy * rho**g)
+
+
 def march(mach, rb, drb, x0, x1, cells, ray, cfl=0.4, g=GAMMA):
     """Wall pressure p/(rho_inf U^2) along x in [x0, x1]: array of (x, p)."""
     h0 = 0.5 + 1 / ((g - 1) * mach * mach)  # total enthalpy / U^2
@@ -52,17 +70,7 @@ def march(mach, rb, drb, x0, x1, cells, ray, cfl=0.4, g=GAMMA):
     # start: the tip cone's conical flow inside its shock, the free stream outside
     th = np.arctan2(rb(x0) + eta * (ro(x0) - rb(x0)), x0)
     rho, u, v, p = np.ones(cells), np.ones(cells), np.zeros(cells), np.full(cells, pinf)
-    inside = th < ts
-    t = np.clip(th[inside], tm.t_events[0][0], ts)
-    vr, vt = tm.sol(t)
-    vmax = np.sqrt(2 * h0)
-    u[inside] = (vr * np.cos(t) - vt * np.sin(t)) * vmax
-    v[inside] = (vr * np.sin(t) + vt * np.cos(t)) * vmax
-    mn1 = mach * np.sin(ts)
-    entropy = pinf * (1 + 2 * g / (g + 1) * (mn1**2 - 1)) / ((g + 1) * mn1**2 / ((g - 1) * mn1**2 + 2))**g
-    enthalpy = h0 - 0.5 * (vr**2 + vt**2) * vmax**2
-    rho[inside] = ((g - 1) / g * enthalpy / entropy)**(1 / (g - 1))
-    p[inside] = entropy * rho[inside]**g
+    inside, u[inside], v[inside], rho[inside], p[inside] = conical_state(mach, ts, tm, th, g)
 
     def flux_x(w):
         r_, u_, v_, p_ = w

@@ -51,7 +51,7 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from axisymmetric_euler import GAMMA, taylor_maccoll  # noqa: E402
+from axisymmetric_euler import GAMMA, conical_state, taylor_maccoll  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 HYPAN = os.path.join(REPO, "build", "bin", "hypan")
@@ -142,18 +142,8 @@ def march(mach, body, alpha_deg, neta, nphi, x0_fraction=1e-3, cfl=0.4, g=GAMMA,
     ro = rb0 + (x0 * np.tan(ts) - rb0) / 0.85
     rc = rb0 + gc * (ro - rb0)
     th = np.arctan2(rc, x0)
-    inside = th < ts
-    t = np.clip(th[inside], tm.t_events[0][0], ts)
-    vr_, vt_ = tm.sol(t)
-    vmax = np.sqrt(2 * h0)
     rho1, u1, v1, p1 = np.ones(neta), np.full(neta, ca), np.zeros(neta), np.full(neta, pinf)
-    u1[inside] = (vr_ * np.cos(t) - vt_ * np.sin(t)) * vmax
-    v1[inside] = (vr_ * np.sin(t) + vt_ * np.cos(t)) * vmax
-    mn1 = mach * np.sin(ts)
-    entropy = pinf * (1 + 2 * g / (g + 1) * (mn1**2 - 1)) / ((g + 1) * mn1**2 / ((g - 1) * mn1**2 + 2))**g
-    enthalpy = h0 - 0.5 * (vr_**2 + vt_**2) * vmax**2
-    rho1[inside] = ((g - 1) / g * enthalpy / entropy)**(1 / (g - 1))
-    p1[inside] = entropy * rho1[inside]**g
+    inside, u1[inside], v1[inside], rho1[inside], p1[inside] = conical_state(mach, ts, tm, th, g)
     rho = np.repeat(rho1[:, None], nphi, 1)
     u = np.repeat(u1[:, None], nphi, 1)
     p = np.repeat(p1[:, None], nphi, 1)
