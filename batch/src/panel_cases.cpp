@@ -1,11 +1,13 @@
 #include "hypan/batch/panel_cases.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <memory>
-#include <set>
 #include <numbers>
+#include <set>
 
 #include <unistd.h>
 
@@ -30,6 +32,7 @@ namespace hypan::batch {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 kernels::PressureRule RuleOf(const std::string& name) {
   if (name == "linear") return kernels::PressureRule::kLinear;
@@ -177,6 +180,27 @@ engine::LoadReference PanelReference(const Job& job, const engine::SurfaceMesh* 
   return ref;
 }
 
+namespace {
+
+// compressibility_axis = "wind" is an option for comparisons, not a better axis: says why, with
+// the body's own measure of the error, β tan δ_max at the highest Mach number.
+std::string WindAxisWarning(const engine::Panels& panels, const std::vector<double>& machs) {
+  double tan_max = 0;
+  for (std::size_t i = 0; i < panels.count; ++i) {
+    const double nx = -panels.normal[0][i];  // sin δ of a panel facing the stream
+    if (nx > 0 && nx < 1) tan_max = std::max(tan_max, nx / std::sqrt(1 - nx * nx));
+  }
+  const double mach = *std::max_element(machs.begin(), machs.end());
+  return fmt::format(
+      "compressibility_axis = \"wind\": each case is linearised about its own stream, off the body's "
+      "axis; CN_alpha then changes at first order in alpha by terms of order (beta tan delta)^2 (here "
+      "{:.2f} at M {}), and the unified model's local cones become tangent cones to the stream. The "
+      "default axis follows the body (docs/steady-linear.md, \"Compressibility axis\")",
+      std::sqrt(std::max(mach * mach - 1, 0.0)) * tan_max, mach);
+}
+
+}  // namespace
+
 RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
   if (IsConeModel(job.method.model))
     throw JobError(fmt::format("{}: model '{}' is not a panel model", job.path, job.method.model));
@@ -225,6 +249,7 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
   // integrate on the body panels. "wind": the axes of each case's own free stream, a model per
   // case (solved at zero incidence there).
   const bool wind_axes = job.method.compressibility_axis == "wind";
+  if (wind_axes) out.warnings.push_back(WindAxisWarning(panels, job.flow.mach));
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
   std::vector<DerivativeRow::MethodChoice> job_choices;
   if (job.method.compressibility_axis == "auto") {
@@ -379,12 +404,26 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
       out.derivatives.push_back(d);
       const double vacuum_cp = kernels::VacuumCp(mach, job.flow.gamma);
       const auto cases_start = std::chrono::steady_clock::now();
-      const std::size_t cases_before = out.cases.size();
+      const std::size_t cases_before = out.cases.size(), cp_before = out.cp_fields.size(),
+                        motion_cp_before = out.motion_cp.size();
       for (const auto& [alpha_deg, beta_deg] : job.flow.AnglesOf(mach, k)) {
         {
+          // A failed case keeps its rows of kept Cp (NaN; /cp and /cp_motions), so that row i of
+          // a group is always its case i.
+          const std::size_t cp_rows = out.cp_fields.size(), motion_rows = out.motion_cp.size();
+          auto push_failed = [&](const CaseResult& failed) {
+            if (options.keep_cp) {
+              out.cp_fields.resize(cp_rows);
+              out.cp_fields.push_back({fmt::format("failed M={} alpha={} beta={}", mach, alpha_deg, beta_deg),
+                                       std::vector<double>(panels.count, kNaN)});
+              out.motion_cp.resize(motion_rows);
+              if (um) out.motion_cp.emplace_back(motions.size() * panels.count, std::complex<double>(kNaN, kNaN));
+            }
+            out.cases.push_back(failed);
+          };
           CaseResult r = StartCase(mach, alpha_deg, beta_deg, k, d);
           if (r.status != "ok") {
-            out.cases.push_back(r);
+            push_failed(r);
             continue;
           }
           r.message.clear();
@@ -399,7 +438,7 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
           } catch (const std::exception& e) {  // input, superinclined (wind axes), detached, numerical
             r.status = "failed";
             r.message = e.what();
-            out.cases.push_back(r);
+            push_failed(r);
             continue;
           }
           if (base_loads) {
@@ -412,7 +451,7 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
           if (!std::isfinite(l.CN + l.CA + l.CY + l.Cm + l.Cn + l.Cl)) {  // never NaN output: say so
             r.status = "failed";
             r.message = "non-finite loads (a degenerate or Mach-inclined panel?); please report the job";
-            out.cases.push_back(r);
+            push_failed(r);
             continue;
           }
           r.CN = l.CN;
@@ -484,7 +523,7 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
               r.message = e.what();
               r.motions.clear();
               r.gaf.clear();
-              out.cases.push_back(r);
+              push_failed(r);
               continue;
             }
           }
@@ -497,13 +536,28 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
       if (model && options.log)
         options.log(fmt::format("M = {}: {} cases (Cp, derivatives, loads) in {:.3f} s", mach,
                                 out.cases.size() - cases_before, Seconds(cases_start)));
+      if (options.on_k_done) {  // this k's rows leave the result
+        RunResult done;
+        done.reference_area = out.reference_area;
+        done.reference_length = out.reference_length;
+        auto take = [](auto& from, auto& to, std::size_t begin) {
+          to.assign(std::make_move_iterator(from.begin() + static_cast<std::ptrdiff_t>(begin)),
+                    std::make_move_iterator(from.end()));
+          from.resize(begin);
+        };
+        take(out.derivatives, done.derivatives, out.derivatives.size() - 1);
+        take(out.cases, done.cases, cases_before);
+        take(out.cp_fields, done.cp_fields, cp_before);
+        take(out.motion_cp, done.motion_cp, motion_cp_before);
+        options.on_k_done(std::move(done));
+      }
     }
   }
   if (!options.cp_vtp.empty()) {
     std::vector<CellArray> arrays;
     std::set<std::string> names;  // the steady Cp of a (M, α, β) repeats for every k: once
-    for (const auto& f : out.cp_fields)
-      if (names.insert(f.name).second) arrays.push_back({f.name, &f.cp});
+    for (const auto& f : out.cp_fields)  // failed cases' NaN rows are not drawn
+      if (!(f.cp.empty() || std::isnan(f.cp.front())) && names.insert(f.name).second) arrays.push_back({f.name, &f.cp});
     for (const auto& f : motion_cp) arrays.push_back({f.name, &f.cp});
     for (const auto& f : blunt_faces) arrays.push_back({f.name, &f.cp});
     WriteVtp(surface.mesh, options.cp_vtp, arrays);

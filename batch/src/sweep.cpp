@@ -1,22 +1,25 @@
 #include "hypan/batch/sweep.h"
 
-#include <array>
-#include <atomic>
-#include <chrono>
-#include <exception>
-#include <ctime>
-#include <optional>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-#include <thread>
-#include <regex>
-#include <cerrno>
-#include <csignal>
 #include <fcntl.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <array>
+#include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <ctime>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <optional>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -58,26 +61,59 @@ struct Group {
 // steady group takes ~70 ms on 2 threads, mostly in serial phases), so groups run side by side.
 constexpr std::size_t kConcurrentGroupMaxPanels = 1500;
 
-GroupResult RunGroup(const Job& job, const BodyVariant& body, const Group& g,
-                     const std::function<void(const std::string&)>& log) {
+// Groups of one body and Mach number are computed together: one mesh, steady model and unified
+// set-up serve every k. A cone model's group is its own unit (nothing there is shared).
+std::vector<std::vector<std::size_t>> ComputeUnits(const Job& job, const std::vector<Group>& groups,
+                                                   const std::vector<std::size_t>& pending) {
+  std::vector<std::vector<std::size_t>> units;
+  std::map<std::pair<std::size_t, double>, std::size_t> unit_of;
+  for (std::size_t i : pending) {
+    if (IsConeModel(job.method.model)) {
+      units.push_back({i});
+      continue;
+    }
+    const auto [at, fresh] = unit_of.try_emplace({groups[i].body, groups[i].mach}, units.size());
+    if (fresh) units.emplace_back();
+    units[at->second].push_back(i);
+  }
+  return units;
+}
+
+// Runs the groups of one unit (same body and Mach number), handing each group's result to
+// `checkpoint(position in the unit, result)` as soon as its k is done.
+void RunUnit(const Job& job, const BodyVariant& body, const std::vector<Group>& unit,
+             const std::function<void(const std::string&)>& log,
+             const std::function<void(std::size_t, GroupResult&&)>& checkpoint) {
   Job one = JobForBody(job, body);
-  one.flow.mach = {g.mach};
-  one.flow.k = {g.k};
-  RunResult r;
+  one.flow.mach = {unit.front().mach};
+  one.flow.k.clear();
+  for (const Group& g : unit) one.flow.k.push_back(g.k);
+  std::vector<bool> done(unit.size(), false);
+  auto group_done = [&](RunResult&& r) {
+    FailNonFinite(r);
+    TagBody(r, body);
+    const double k = r.derivatives.empty() ? r.cases.front().k : r.derivatives.front().k;
+    std::size_t u = 0;
+    while (u < unit.size() && unit[u].k != k) ++u;
+    if (u == unit.size() || done[u]) throw std::logic_error(fmt::format("rows at k = {} fit no group of the unit", k));
+    done[u] = true;
+    GroupResult g{std::move(r.cases), std::move(r.derivatives), {}, {}};
+    for (auto& f : r.cp_fields) g.cp.push_back(std::move(f.cp));
+    g.cp_motions = std::move(r.motion_cp);
+    checkpoint(u, std::move(g));
+  };
   if (IsConeModel(job.method.model)) {
-    r = RunConeJob(one);
+    group_done(RunConeJob(one));  // one group per unit
   } else {
     PanelRunOptions o;
     o.keep_cp = job.output.store_cp;
     o.log = log;
-    r = RunPanelJob(one, o);
+    o.on_k_done = group_done;
+    RunPanelJob(one, o);
   }
-  FailNonFinite(r);
-  TagBody(r, body);
-  GroupResult out{std::move(r.cases), std::move(r.derivatives), {}, {}};
-  for (auto& f : r.cp_fields) out.cp.push_back(std::move(f.cp));
-  out.cp_motions = std::move(r.motion_cp);
-  return out;
+  for (std::size_t u = 0; u < unit.size(); ++u)
+    if (!done[u])
+      throw std::logic_error(fmt::format("the run of M {} gave no rows at k = {}", unit[u].mach, unit[u].k));
 }
 
 // Why a part file read back for group g cannot be merged ("" when it can): every case of the group
@@ -101,9 +137,9 @@ std::string PartProblem(const GroupResult& part, const Job& job, const Group& g,
   return "";
 }
 
-// Groups run side by side (one thread each) when each is too small to use the threads well:
+// Units run side by side (one thread each) when each is too small to use the threads well:
 // a single process (MPI members claim from a shared counter on the main thread only), several
-// groups, and a panel model on few panels or a cone model.
+// units, and a panel model on few panels or a cone model.
 bool ConcurrentGroups(const Job& job, const std::vector<engine::BodySurface>& surfaces, const SweepTeam& team,
                       std::size_t pending) {
   if (team.size > 1 || pending < 2 || omp_get_max_threads() < 2) return false;
@@ -319,7 +355,22 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
     prog.eta_s = (prog.cases_total - prog.cases_done) / std::max(prog.cases_per_s, 1e-9);
     if (opt.progress && team.rank == 0) opt.progress(prog);
   };
-  if (ConcurrentGroups(job, surfaces, team, pending.size())) {
+  const std::vector<std::vector<std::size_t>> units = ComputeUnits(job, groups, pending);
+  // Runs unit u and checkpoints each of its groups (finish: one thread at a time).
+  // A stop request ends a unit after the group just checkpointed, as it ends the sweep between units.
+  struct Stopped {};
+  auto run_unit = [&](std::size_t u, const std::function<void(std::size_t, GroupResult &&)>& checkpoint) {
+    std::vector<Group> unit;
+    for (std::size_t i : units[u]) unit.push_back(groups[i]);
+    try {
+      RunUnit(job, bodies[unit.front().body], unit, opt.log, [&](std::size_t e, GroupResult&& g) {
+        checkpoint(units[u][e], std::move(g));
+        if (opt.stop && opt.stop->load() && e + 1 < unit.size()) throw Stopped{};
+      });
+    } catch (const Stopped&) {
+    }
+  };
+  if (ConcurrentGroups(job, surfaces, team, units.size())) {
     // Small groups: one per thread, each run single-threaded (OpenMP regions inside do not nest);
     // the HDF5 library is not thread-safe, so checkpoints are written one at a time.
     std::atomic<std::size_t> next{0};
@@ -332,12 +383,12 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
       for (;;) {
         if ((opt.stop && opt.stop->load()) || failed) break;
         const std::size_t c = next++;
-        if (c >= pending.size()) break;
-        const std::size_t i = pending[c];
+        if (c >= units.size()) break;
         try {
-          GroupResult g = RunGroup(job, bodies[groups[i].body], groups[i], opt.log);
+          run_unit(c, [&](std::size_t i, GroupResult&& g) {
 #pragma omp critical(hypan_sweep_checkpoint)
-          finish(i, std::move(g));
+            finish(i, std::move(g));
+          });
         } catch (...) {
 #pragma omp critical(hypan_sweep_failure)
           if (!failed.exchange(true)) failure = std::current_exception();
@@ -349,9 +400,8 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
   } else {
     while (!(opt.stop && opt.stop->load())) {
       const long long c = claim();
-      if (c < 0 || static_cast<std::size_t>(c) >= pending.size()) break;
-      const std::size_t i = pending[static_cast<std::size_t>(c)];
-      finish(i, RunGroup(job, bodies[groups[i].body], groups[i], opt.log));
+      if (c < 0 || static_cast<std::size_t>(c) >= units.size()) break;
+      run_unit(static_cast<std::size_t>(c), finish);
     }
   }
   stopped = opt.stop && opt.stop->load();

@@ -120,9 +120,10 @@ InfluenceMatrices AssembleSteadyInfluence(const Panels& p, std::span<const char>
   InfluenceMatrices out;
   SparseRows& A = out.normalwash;
   A = std::move(pat.rows);
-  A.values.assign(A.cols.size(), 0.0);
-  out.tangent1.assign(A.cols.size(), 0.0);
-  out.tangent2.assign(A.cols.size(), 0.0);
+  // Uninitialised (large_array.h): each row is written in full by the thread that computes it.
+  A.values.resize(A.cols.size());
+  out.tangent1.resize(A.cols.size());
+  out.tangent2.resize(A.cols.size());
 
   // Panels in SoA form for the vectorised kernel (passive ones get a default frame, never used).
   kernels::SourcePanelSet set(std::sqrt(mach * mach - 1));
@@ -161,6 +162,9 @@ InfluenceMatrices AssembleSteadyInfluence(const Panels& p, std::span<const char>
     for (std::size_t i = 0; i < n; ++i) {
       const std::size_t begin = A.offsets[i];
       if (!active[i]) {
+        for (auto* values : {&A.values, &out.tangent1, &out.tangent2})
+          std::fill(values->begin() + static_cast<std::ptrdiff_t>(begin),
+                    values->begin() + static_cast<std::ptrdiff_t>(A.offsets[i + 1]), 0.0);
         A.values[begin] = 1.0;  // passive row: sigma_i = 0
         continue;
       }

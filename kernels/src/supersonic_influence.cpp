@@ -66,6 +66,19 @@ double EdgeAngle(double h, double a, const EdgeEnd& e) {
   return std::atan2(h * e.l * (a < 0 ? -1.0 : 1.0), std::abs(a) * e.R);
 }
 
+// EdgeAngle(e2) - EdgeAngle(e1) with at most one atan2 (the kernel's most frequent libm call):
+// both angles lie in [-π/2, π/2] (|a| R >= 0), so where both cosines are positive their
+// difference is in (-π, π) and equals the angle of the rotation from one direction to the other.
+// An end on the Mach cone (R = 0, which can make the difference ±π) has the angle ±π/2 (or ±0),
+// exactly atan2's there.
+double EdgeAngleChange(double h, double a, const EdgeEnd& e1, const EdgeEnd& e2) {
+  const double s = a < 0 ? -h : h, x1 = std::abs(a) * e1.R, x2 = std::abs(a) * e2.R;
+  const double y1 = s * e1.l, y2 = s * e2.l;
+  if (x1 > 0 && x2 > 0) return std::atan2(y2 * x1 - y1 * x2, x1 * x2 + y1 * y2);
+  auto on_cone = [](double y) { return std::copysign(y == 0 ? 0.0 : kPi / 2, y); };
+  return (x2 > 0 ? std::atan2(y2, x2) : on_cone(y2)) - (x1 > 0 ? std::atan2(y1, x1) : on_cone(y1));
+}
+
 // Real roots of A s^2 + Bq s + C = 0, stable also for A -> 0 (near-sonic edges).
 int QuadraticRoots(double A, double Bq, double C, double roots[2]) {
   if (A == 0) {
@@ -162,7 +175,7 @@ constexpr double kLFormMinB = 1e-3;
 EdgeResult IntegrateEdge(const LocalPoint2& d1, const LocalPoint2& d2, double h, double& a_out, double& b_out,
                          LocalPoint2& nu_out, bool r_moment) {
   EdgeResult out;
-  const double dx = d2.xi - d1.xi, dy = d2.eta - d1.eta, L = std::hypot(dx, dy);
+  const double dx = d2.xi - d1.xi, dy = d2.eta - d1.eta, L = std::sqrt(dx * dx + dy * dy);  // not hypot: 5 % of a case
   const double tx = dx / L, ty = dy / L;
   const double nx = ty, ny = -tx;  // outward unit normal
   const double a = nx * d1.xi + ny * d1.eta;
@@ -222,7 +235,7 @@ EdgeResult IntegrateEdge(const LocalPoint2& d1, const LocalPoint2& d2, double h,
     const double f1 = EdgeF1(b, e1, e2, s[k + 1] - s[k]);
     out.F1 += f1;
     if (r_moment) out.Fm1 += EdgeFm1(b, g2, e1, e2, f1, s[k], s[k + 1], A, Bq, C);
-    if (h != 0 && a != 0) out.angle_sum += EdgeAngle(h, a, e2) - EdgeAngle(h, a, e1);
+    if (h != 0 && a != 0) out.angle_sum += EdgeAngleChange(h, a, e1, e2);
   }
   return out;
 }
@@ -290,7 +303,7 @@ SupersonicPanelFrame MakeSupersonicPanelFrame(const Point3& a, const Point3& b, 
   }
   // v0 = n × x̂ is in-plane and cross-stream (v0ᵀGv0 = -B^2 |v0|^2); u0 = v0 × n is in-plane,
   // G-orthogonal to v0 (v0.x = 0), has u0ᵀGu0 = q |u0|^2 and u0.x > 0 (downstream).
-  const double s = std::hypot(f.n.y, f.n.z);  // > 0 for subinclined panels
+  const double s = std::sqrt(f.n.y * f.n.y + f.n.z * f.n.z);  // > 0 for subinclined panels
   const Point3 v0{0, f.n.z / s, -f.n.y / s};
   const Point3 u0 = Cross(v0, f.n);
   f.e1 = Scale(1 / std::sqrt(f.q), u0);

@@ -260,6 +260,77 @@ class Cli(unittest.TestCase):
         self.assertEqual(p.returncode, 2)
         self.assertIn("steady only", p.stderr)
 
+    def test_wind_axis_warns_with_the_bodys_measure_of_its_error(self):
+        head = ('[body]\nkind = "cone"\nhalf_angle_deg = 10\naxial_panels = 8\ncircumferential_panels = 8\n'
+                'symmetry = "half"\n[flow]\nmach = [2, 3]\nalpha_deg = [0, 2]\n')
+        p = run("run", self.write_job(head + '[method]\ncompressibility_axis = "wind"\n'), "--json")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        warnings = json.loads(p.stdout)["warnings"]
+        self.assertEqual(len(warnings), 1)
+        # beta tan(delta_max) at M 3 on the 8-facet 10 deg cone: sqrt(8) tan 10 deg cos 22.5 deg = 0.46
+        self.assertRegex(warnings[0], r'compressibility_axis = "wind".*\(here 0\.46 at M 3\)')
+        p = run("run", self.write_job(head), "--json")
+        self.assertEqual(json.loads(p.stdout)["warnings"], [])
+
+    def test_failed_cases_keep_their_cp_rows_so_rows_stay_cases(self):
+        import h5py
+        import numpy as np
+        # beta != 0 on a half body fails that case (and only it)
+        name = self.write_job('[body]\nkind = "cone"\nhalf_angle_deg = 10\naxial_panels = 8\n'
+                              'circumferential_panels = 8\nsymmetry = "half"\n[flow]\nmach = [2, 3]\n'
+                              'alpha_deg = [0, 2]\nbeta_deg = [0, 1]\nk = [0, 0.2]\n[motion]\nrigid = ["pitch"]\n'
+                              '[output]\nstore_cp = true\n')
+        with tempfile.TemporaryDirectory() as d:
+            out = Path(d) / "f.h5"
+            p = run("run", name, "--out", str(out))
+            self.assertEqual(p.returncode, 4, p.stderr)  # some cases failed
+            with h5py.File(out, "r") as f:
+                status = [s.decode() for s in f["cases"]["status"]]
+                self.assertEqual(status.count("failed"), len(status) // 2)
+                for group in ("cp", "cp_motions"):
+                    for name_, cp in f[group].items():
+                        first = int(cp.attrs["first_case"])
+                        rows = cp[:]
+                        values = rows["r"] if rows.dtype.names else rows
+                        for i in range(values.shape[0]):
+                            failed = status[first + i] == "failed"
+                            self.assertEqual(bool(np.isnan(values[i]).all()), failed, f"{group}/{name_} row {i}")
+                            self.assertFalse(np.isnan(values[i]).any() and not failed)
+                self.assertEqual(sum(cp.shape[0] for cp in f["cp"].values()), len(status))
+
+    def test_groups_of_one_mach_share_a_model_and_match_the_json(self):
+        import h5py
+        # Several k per (body, Mach) are computed as one unit and checkpointed per group: the file
+        # holds what --json gives, group by group.
+        name = self.write_job('[body]\nkind = "ogive-cylinder"\nnose_length = 3\ndiameter = 1\n'
+                              'cylinder_length = 3\naxial_panels = 16\ncircumferential_panels = 12\n'
+                              'symmetry = "half"\n[flow]\nmach = [2, 4]\nalpha_deg = [0, 3]\nk = [0, 0.1, 0.4]\n'
+                              '[motion]\nrigid = ["pitch", "plunge"]\n[output]\nstore_cp = true\n')
+        p = run("run", name, "--json")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        j = json.loads(p.stdout)
+        with tempfile.TemporaryDirectory() as d:
+            out = Path(d) / "u.h5"
+            p = run("run", name, "--out", str(out))
+            self.assertEqual(p.returncode, 0, p.stderr)
+            steady_models = [line for line in p.stderr.splitlines() if "assembled and factored in" in line]
+            self.assertEqual(len(steady_models), 2, p.stderr)  # one per Mach number, not one per group
+            with h5py.File(out, "r") as f:
+                cases, der = f["cases"][:], f["derivatives"][:]
+                self.assertEqual(len(cases), len(j["cases"]))
+                for row, c in zip(cases, j["cases"]):
+                    self.assertEqual((float(row["mach"]), float(row["k"]), float(row["alpha_deg"])),
+                                     (c["mach"], c["k"], c["alpha_deg"]))
+                    self.assertEqual(float(row["CN"]), c["CN"])
+                    self.assertEqual(float(row["Cm"]), c["Cm"])
+                for row, r in zip(der, j["derivatives"]):
+                    self.assertEqual((float(row["mach"]), float(row["k"])), (r["mach"], r["k"]))
+                    self.assertEqual(float(row["Cmq_plus_Cmalphadot"]), r["Cmq_plus_Cmalphadot"])
+                self.assertEqual(len(f["cp"]), 6)
+                for cp in f["cp"].values():
+                    self.assertEqual(cp.shape[0], 2)
+                self.assertEqual(sorted(float(cp.attrs["k"]) for cp in f["cp_motions"].values()), [0.1, 0.1, 0.4, 0.4])
+
     def test_unified_job_reports_the_equivalent_mach_in_json_and_hdf5(self):
         import h5py
         name = self.write_job('[body]\nkind = "cone"\nhalf_angle_deg = 10\naxial_panels = 12\n'

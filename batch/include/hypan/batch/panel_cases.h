@@ -17,6 +17,10 @@ struct PanelRunOptions {
   std::string cp_vtp;    // write the mesh with every case's Cp (and panel components) here
   // Progress and diagnostics (one line per Mach number), e.g. to a log; may be empty.
   std::function<void(const std::string&)> log;
+  // Called as each (Mach, k) finishes, with its rows (one derivatives row, its cases, their kept
+  // Cp), which are then not in the returned result: a sweep checkpoints every k as it is done
+  // while one steady model serves them all.
+  std::function<void(RunResult&&)> on_k_done;
 };
 
 // The job's reference area, length and moment centre as the panel models resolve them (base area
