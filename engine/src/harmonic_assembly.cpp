@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <optional>
 
 #include "hypan/engine/influence_assembly.h"
+#include "hypan/kernels/supersonic_influence_batch.h"
 #include "influence_common.h"
 
 namespace hypan::engine {
@@ -17,7 +20,8 @@ HarmonicRates HarmonicRatesOf(double mach, double k_per_length, double time_mach
   const double b2 = mach * mach - 1;
   const double m = time_mach > 0 ? time_mach : mach;
   if (!(m * m >= b2))
-    throw InputError("time_mach", fmt::format("the time terms' Mach number {} is below the wave operator's {}", m, mach));
+    throw InputError("time_mach",
+                     fmt::format("the time terms' Mach number {} is below the wave operator's {}", m, mach));
   return {k_per_length * m * m / b2, k_per_length * m * std::sqrt(m * m - b2) / b2};
 }
 
@@ -55,65 +59,110 @@ HarmonicInfluence AssembleHarmonicInfluence(const Panels& p, std::span<const cha
   A.offsets = std::move(pat.rows.offsets);
   A.cols = std::move(pat.rows.cols);
   const std::size_t nnz = A.cols.size();
-  A.values.assign(nnz, Complex{});
-  out.tangent1.assign(nnz, Complex{});
-  out.tangent2.assign(nnz, Complex{});
-  out.potential.assign(nnz, Complex{});
+  // Uninitialised (large_array.h): each row is zeroed by the thread that fills it.
+  A.values.resize(nnz);
+  out.tangent1.resize(nnz);
+  out.tangent2.resize(nnz);
+  out.potential.resize(nnz);
+
+  // Sources in SoA form for the vectorised kernel, with each source's μ (source Mach numbers).
+  kernels::SourcePanelSet set(std::sqrt(mach * mach - 1));
+  std::vector<double> source_mu(n);
+  for (std::size_t j = 0; j < n; ++j) {
+    set.Add(g.frames[j], g.vertices[j][0], g.vertices[j][1], g.vertices[j][2]);
+    source_mu[j] = rates[j].mu;
+  }
+
+  // Receiver Mach numbers: rows in order of M_i, so that a thread rebuilds its source set only when
+  // M_i changes (a curved ring's two triangles of a quad can alternate between two values).
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  if (receiver_mach)
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return panel_mach[a] < panel_mach[b]; });
 
   std::size_t evaluations = 0, triangles = 0;
-#pragma omp parallel for schedule(dynamic, 16) reduction(+ : evaluations, triangles)
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t begin = A.offsets[i], end = A.offsets[i + 1];
-    if (!active[i]) {
-      A.values[begin] = 1.0;  // passive row: sigma_i = 0
-      continue;
-    }
-    const Point3 x = At(p.centroid, i);
-    const auto& r = g.receivers[i];
-    std::span<const int> cols(A.cols.data() + begin, end - begin);
-    // Receiver Mach numbers: every source seen through the wave operator at M_i, in a frame built
-    // for it (subinclined: checked above).
-    const double b_i = receiver_mach ? std::sqrt(panel_mach[i] * panel_mach[i] - 1) : 0;
-    auto frame_of = [&](std::size_t j) {
-      if (!receiver_mach || j == i) return g.frames[j];
-      const auto& v = g.vertices[j];
-      const kernels::SupersonicPanelFrame f = kernels::MakeSupersonicPanelFrame(v[0], v[1], v[2], b_i);
-      return f.status == kernels::PanelInclination::kSubinclined ? f : g.frames[j];
+#pragma omp parallel reduction(+ : evaluations, triangles)
+  {
+    kernels::SourceBatchScratch scratch;
+    std::vector<int> list;
+    std::vector<std::size_t> slot;
+    std::vector<double> psi, grad;
+    // Receiver Mach numbers: every source in frames at the current row's M_i (subinclined there:
+    // checked above). Rebuilt when M_i changes (rows of one ring share it), once per thread.
+    std::optional<kernels::SourcePanelSet> row_set;
+    double row_set_b = -1;
+    auto receiver_set = [&](double b) -> const kernels::SourcePanelSet& {
+      if (row_set && row_set_b == b) return *row_set;
+      row_set.emplace(b);
+      for (std::size_t j = 0; j < n; ++j) {
+        const auto& v = g.vertices[j];
+        const kernels::SupersonicPanelFrame f = kernels::MakeSupersonicPanelFrame(v[0], v[1], v[2], b);
+        row_set->Add(f.status == kernels::PanelInclination::kSubinclined ? f : g.frames[j], v[0], v[1], v[2]);
+      }
+      row_set_b = b;
+      return *row_set;
     };
-    // Adds panel j's (or its mirror image's) influence at x to slot k.
-    auto add = [&](std::size_t k, std::size_t j, bool mirror) {
-      const auto& v = g.vertices[j];
-      const Point3 at = mirror ? Mirror(x) : x;
-      const bool self = !mirror && j == i;
-      const HarmonicRates& rate = rates[receiver_mach ? i : j];
-      const double lambda = rate.lambda;
-      const kernels::HarmonicSourceIntegral h =
-          kernels::HarmonicSourceGradient(frame_of(j), v[0], v[1], v[2], at, self, rate.mu, kernel);
-      const double ys = mirror ? -1.0 : 1.0;
-      const Complex phase = std::polar(1.0, -lambda * (x.x - p.centroid[0][j])) * (-kInv2Pi);
-      const Complex vx = phase * Complex(h.grad.x, -lambda * h.psi), vy = phase * (ys * h.grad.y),
-                    vz = phase * h.grad.z;
-      A.values[begin + k] += r[0].x() * vx + r[0].y() * vy + r[0].z() * vz;
-      out.tangent1[begin + k] += r[1].x() * vx + r[1].y() * vy + r[1].z() * vz;
-      out.tangent2[begin + k] += r[2].x() * vx + r[2].y() * vy + r[2].z() * vz;
-      out.potential[begin + k] += phase * h.psi;
-      ++evaluations;
-      triangles += static_cast<std::size_t>(h.triangles);
-    };
-    for (const DodResult* d : {&pat.direct, &pat.mirrored}) {
-      const bool mirror = d == &pat.mirrored;
-      if (mirror && !p.mirror_y) continue;
-      std::size_t k = 0;
-      for (int j : d->Of(i)) {
-        if (!active[j]) continue;
-        while (cols[k] != j) ++k;  // cols is a superset of cone ∩ active, both ascending
-        if (!mirror && j == static_cast<int>(i)) continue;  // the self term below
-        add(k, static_cast<std::size_t>(j), mirror);
+#pragma omp for schedule(dynamic, 16)
+    for (std::size_t row = 0; row < n; ++row) {
+      const std::size_t i = order[row];
+      const std::size_t begin = A.offsets[i], end = A.offsets[i + 1];
+      for (auto* values : {&A.values, &out.tangent1, &out.tangent2, &out.potential})
+        std::fill(values->begin() + static_cast<std::ptrdiff_t>(begin),
+                  values->begin() + static_cast<std::ptrdiff_t>(end), Complex{});
+      if (!active[i]) {
+        A.values[begin] = 1.0;  // passive row: sigma_i = 0
+        continue;
+      }
+      const Point3 x = At(p.centroid, i);
+      const auto& r = g.receivers[i];
+      std::span<const int> cols(A.cols.data() + begin, end - begin);
+      // Adds Ψ and ∇Ψ of panel j (or of its mirror image) at x, with its phase, to slot k.
+      auto add = [&](std::size_t k, std::size_t j, bool mirror, double h_psi, const Point3& h_grad) {
+        const double lambda = rates[receiver_mach ? i : j].lambda;
+        const double ys = mirror ? -1.0 : 1.0;
+        const Complex phase = std::polar(1.0, -lambda * (x.x - p.centroid[0][j])) * (-kInv2Pi);
+        const Complex vx = phase * Complex(h_grad.x, -lambda * h_psi), vy = phase * (ys * h_grad.y),
+                      vz = phase * h_grad.z;
+        A.values[begin + k] += r[0].x() * vx + r[0].y() * vy + r[0].z() * vz;
+        out.tangent1[begin + k] += r[1].x() * vx + r[1].y() * vy + r[1].z() * vz;
+        out.tangent2[begin + k] += r[2].x() * vx + r[2].y() * vy + r[2].z() * vz;
+        out.potential[begin + k] += phase * h_psi;
+        ++evaluations;
+      };
+      const double b_i = receiver_mach ? std::sqrt(panel_mach[i] * panel_mach[i] - 1) : 0;
+      const kernels::SourcePanelSet& sources = receiver_mach ? receiver_set(b_i) : set;
+      for (const DodResult* d : {&pat.direct, &pat.mirrored}) {
+        const bool mirror = d == &pat.mirrored;
+        if (mirror && !p.mirror_y) continue;
+        list.clear();
+        slot.clear();
+        std::size_t k = 0;
+        for (int j : d->Of(i)) {
+          if (!active[j]) continue;
+          while (cols[k] != j) ++k;                           // cols is a superset of cone ∩ active, both ascending
+          if (!mirror && j == static_cast<int>(i)) continue;  // the self term below
+          list.push_back(j);
+          slot.push_back(k);
+        }
+        psi.resize(list.size());
+        grad.resize(3 * list.size());
+        kernels::HarmonicSourceBatch(sources, list, mirror ? Mirror(x) : x, receiver_mach ? rates[i].mu : 0,
+                                     receiver_mach ? nullptr : source_mu.data(), kernel, psi, grad, triangles, scratch);
+        for (std::size_t e = 0; e < list.size(); ++e)
+          add(slot[e], static_cast<std::size_t>(list[e]), mirror, psi[e],
+              {grad[3 * e], grad[3 * e + 1], grad[3 * e + 2]});
+      }
+      {  // the panel's own term: its outer-side limit (scalar)
+        const auto self =
+            static_cast<std::size_t>(std::lower_bound(cols.begin(), cols.end(), static_cast<int>(i)) - cols.begin());
+        const auto& v = g.vertices[i];
+        const kernels::HarmonicSourceIntegral h =
+            kernels::HarmonicSourceGradient(g.frames[i], v[0], v[1], v[2], x, true, rates[i].mu, kernel);
+        add(self, i, false, h.psi, h.grad);
+        triangles += static_cast<std::size_t>(h.triangles);
       }
     }
-    const auto self = static_cast<std::size_t>(std::lower_bound(cols.begin(), cols.end(), static_cast<int>(i)) -
-                                               cols.begin());
-    add(self, i, false);
   }
   out.evaluations = evaluations;
   out.triangles = triangles;

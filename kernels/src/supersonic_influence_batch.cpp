@@ -8,6 +8,7 @@ __attribute__((simd("notinbranch"), const)) double log1p(double) noexcept;
 }
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "hypan/kernels/point3_ops.h"
@@ -29,6 +30,10 @@ void SourcePanelSet::Add(const SupersonicPanelFrame& f, const Point3& a, const P
   nx_.push_back(f.n.x), ny_.push_back(f.n.y), nz_.push_back(f.n.z);
   J_.push_back(f.J);
   hs_.push_back(f.status == PanelInclination::kSubinclined ? f.B / std::sqrt(f.q) : 0.0);
+  e1x_.push_back(f.e1.x), e1y_.push_back(f.e1.y), e1z_.push_back(f.e1.z);
+  e2x_.push_back(f.e2.x), e2y_.push_back(f.e2.y), e2z_.push_back(f.e2.z);
+  B_of_.push_back(f.B);
+  inv_q_.push_back(f.status == PanelInclination::kSubinclined ? 1 / f.q : 0.0);
 }
 
 namespace {
@@ -41,9 +46,15 @@ constexpr std::size_t kChunk = 128;
 // on every lane and the result selected (a call under an `if` is never vectorised).
 // The formulas are those of supersonic_influence.cpp (EdgeF1, EdgeAngle), with the traversal
 // direction folded into s.
+// With moments (the harmonic kernel) it also adds a F1 and a Fm1 (for H1 and H_-1) and ν Fm1
+// (for D), Fm1 = ∫ R ds = ([l R] + g² F1) / (2b), flagging near-sonic edges (|b| below the
+// scalar kernel's kMomentQuadratureMaxB, where that form cancels and the scalar one integrates).
+constexpr double kMomentClosedFormMinB = 1e-2;
+
+template <bool kMoments>
 inline __attribute__((always_inline)) void Edge(double x1, double y1, double R1, double x2, double y2, double R2,
-                                                double h, double s, double& ax, double& ay, double& angle,
-                                                int& bad) {
+                                                double h, double s, double& ax, double& ay, double& angle, int& bad,
+                                                double& aF1, double& aFm1, double& nxFm1, double& nyFm1) {
   const double dx = x2 - x1, dy = y2 - y1;
   const double L = std::sqrt(dx * dx + dy * dy);
   const double inv = 1.0 / (L > 0 ? L : 1.0);
@@ -73,12 +84,20 @@ inline __attribute__((always_inline)) void Edge(double x1, double y1, double R1,
   const bool use_series = D > 0 && std::abs(z) < 1e-3;
   const double F1 = use_series ? series : (b > 0 ? at : lval);
   const bool invalid = !(L > 0) || (b == 0 && !(D > 0)) || (b < 0 && !use_atanh && !(num > 0 && den > 0)) ||
-                       !(std::abs(F1) < 1e300);
+                       !(std::abs(F1) < 1e300) || (kMoments && !(std::abs(b) >= kMomentClosedFormMinB));
   bad |= invalid ? 1 : 0;
   ax += nx * F1;
   ay += ny * F1;
   const double th = atan2(h * a * N0, a * a * R1 * R2 + h * h * l1 * l2);
   angle += (h != 0 && a != 0) ? s * th : 0.0;
+  if constexpr (kMoments) {
+    const double bsafe = std::abs(b) >= kMomentClosedFormMinB ? b : 1.0;
+    const double Fm1 = (s * (l2 * R2 - l1 * R1) + (a * a - b * h * h) * F1) / (2 * bsafe);
+    aF1 += a * F1;
+    aFm1 += a * Fm1;
+    nxFm1 += nx * Fm1;
+    nyFm1 += ny * Fm1;
+  }
 }
 
 }  // namespace
@@ -120,10 +139,10 @@ std::size_t SourceGradientBatch(const SourcePanelSet& set, std::span<const int> 
       const double area2 = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0);
       const double s = area2 < 0 ? -1.0 : 1.0;
       int flag = inside && area2 != 0 ? 0 : 1;
-      double Ax = 0, Ay = 0, angle = 0;
-      Edge(x0, y0, R0, x1, y1, R1, h, s, Ax, Ay, angle, flag);
-      Edge(x1, y1, R1, x2, y2, R2, h, s, Ax, Ay, angle, flag);
-      Edge(x2, y2, R2, x0, y0, R0, h, s, Ax, Ay, angle, flag);
+      double Ax = 0, Ay = 0, angle = 0, unused = 0;
+      Edge<false>(x0, y0, R0, x1, y1, R1, h, s, Ax, Ay, angle, flag, unused, unused, unused, unused);
+      Edge<false>(x1, y1, R1, x2, y2, R2, h, s, Ax, Ay, angle, flag, unused, unused, unused, unused);
+      Edge<false>(x2, y2, R2, x0, y0, R0, h, s, Ax, Ay, angle, flag, unused, unused, unused, unused);
       const double hH3 = -angle, J = Jv[j], hn = hH3 * hsv[j];
       out[3 * (start + k)] = J * (-Ax * g1x[j] + Ay * g2x[j] + hn * nx[j]);
       out[3 * (start + k) + 1] = J * (-Ax * g1y[j] + Ay * g2y[j] + hn * ny[j]);
@@ -152,6 +171,133 @@ void SourceGradientBatchScalar(const SourcePanelSet& set, std::span<const int> i
     grad[3 * k] = g.grad.x;
     grad[3 * k + 1] = g.grad.y;
     grad[3 * k + 2] = g.grad.z;
+  }
+}
+
+std::size_t HarmonicSourceBatch(const SourcePanelSet& set, std::span<const int> idx, const Point3& p, double mu,
+                                const double* mu_of_source, const HarmonicKernelOptions& options, std::span<double> psi,
+                                std::span<double> grad, std::size_t& triangles, SourceBatchScratch& scratch) {
+  const SourcePanelSet& S = set;
+  const double *ax = S.ax_.data(), *ay = S.ay_.data(), *az = S.az_.data();
+  const double *bx = S.bx_.data(), *by = S.by_.data(), *bz = S.bz_.data();
+  const double *cx = S.cx_.data(), *cy = S.cy_.data(), *cz = S.cz_.data();
+  const double *g1x = S.g1x_.data(), *g1y = S.g1y_.data(), *g1z = S.g1z_.data();
+  const double *g2x = S.g2x_.data(), *g2y = S.g2y_.data(), *g2z = S.g2z_.data();
+  const double *e1x = S.e1x_.data(), *e1y = S.e1y_.data(), *e1z = S.e1z_.data();
+  const double *e2x = S.e2x_.data(), *e2y = S.e2y_.data(), *e2z = S.e2z_.data();
+  const double *nx = S.nx_.data(), *ny = S.ny_.data(), *nz = S.nz_.data();
+  const double *Jv = S.J_.data(), *hsv = S.hs_.data(), *Bv = S.B_of_.data(), *iqv = S.inv_q_.data();
+  const double px = p.x, py = p.y, pz = p.z;
+  const double tol = options.tolerance;
+  const bool may_split = options.max_level > 0;
+  // C(z) = Σ t_n z^n, t_n = (-1)^n / (2n)!, as EvaluateCosOfRoot for |z| < 1/2.
+  constexpr int kTerms = 12;
+  static constexpr std::array<double, kTerms> t = [] {
+    std::array<double, kTerms> c{};
+    c[0] = 1;
+    for (int n = 1; n < kTerms; ++n) c[n] = -c[n - 1] / ((2.0 * n - 1) * (2.0 * n));
+    return c;
+  }();
+  const int* id = idx.data();
+  scratch.fallback.assign(kChunk, 0);
+  scratch.buf.assign(kChunk, mu);
+  int* bad = scratch.fallback.data();
+  double* mu_lane = scratch.buf.data();  // each lane's μ, loaded before the lane loop (which then vectorises)
+  std::size_t scalar = 0;
+  for (std::size_t start = 0; start < idx.size(); start += kChunk) {
+    const std::size_t m = std::min(kChunk, idx.size() - start);
+    if (mu_of_source)
+      for (std::size_t k = 0; k < m; ++k) mu_lane[k] = mu_of_source[id[start + k]];
+#pragma omp simd
+    for (std::size_t k = 0; k < m; ++k) {
+      const int j = id[start + k];
+      const double mu_j = mu_lane[k], B = Bv[j], B2 = B * B;
+      const double dax = ax[j] - px, day = ay[j] - py, daz = az[j] - pz;
+      const double dbx = bx[j] - px, dby = by[j] - py, dbz = bz[j] - pz;
+      const double dcx = cx[j] - px, dcy = cy[j] - py, dcz = cz[j] - pz;
+      const double x0 = g1x[j] * dax + g1y[j] * day + g1z[j] * daz, y0 = -(g2x[j] * dax + g2y[j] * day + g2z[j] * daz);
+      const double x1 = g1x[j] * dbx + g1y[j] * dby + g1z[j] * dbz, y1 = -(g2x[j] * dbx + g2y[j] * dby + g2z[j] * dbz);
+      const double x2 = g1x[j] * dcx + g1y[j] * dcy + g1z[j] * dcz, y2 = -(g2x[j] * dcx + g2y[j] * dcy + g2z[j] * dcz);
+      const double h = -hsv[j] * (nx[j] * dax + ny[j] * day + nz[j] * daz);
+      const double r0 = x0 * x0 - y0 * y0 - h * h, r1 = x1 * x1 - y1 * y1 - h * h, r2 = x2 * x2 - y2 * y2 - h * h;
+      const bool inside =
+          x0 < 0 && x1 < 0 && x2 < 0 && r0 > 1e-10 * x0 * x0 && r1 > 1e-10 * x1 * x1 && r2 > 1e-10 * x2 * x2;
+      const double R0 = std::sqrt(inside ? r0 : 1.0), R1 = std::sqrt(inside ? r1 : 1.0),
+                   R2 = std::sqrt(inside ? r2 : 1.0);
+      const double area2 = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0);
+      const double s = area2 < 0 ? -1.0 : 1.0;
+      int flag = inside && area2 != 0 && hsv[j] > 0 ? 0 : 1;
+      double Ax = 0, Ay = 0, angle = 0, aF1 = 0, aFm1 = 0, nxFm1 = 0, nyFm1 = 0;
+      Edge<true>(x0, y0, R0, x1, y1, R1, h, s, Ax, Ay, angle, flag, aF1, aFm1, nxFm1, nyFm1);
+      Edge<true>(x1, y1, R1, x2, y2, R2, h, s, Ax, Ay, angle, flag, aF1, aFm1, nxFm1, nyFm1);
+      Edge<true>(x2, y2, R2, x0, y0, R0, h, s, Ax, Ay, angle, flag, aF1, aFm1, nxFm1, nyFm1);
+      // Local moments (TriangleSourceMoments), then the frame's scale J.
+      const double hH3 = -angle, J = Jv[j], hn = hH3 * hsv[j];
+      const double H1 = aF1 + h * hH3;
+      const double Hm1 = (aFm1 - h * h * H1) / 3;
+      const double m_xi = nxFm1, m_eta = -nyFm1;
+      const double gHx = J * (-Ax * g1x[j] + Ay * g2x[j] + hn * nx[j]);
+      const double gHy = J * (-Ax * g1y[j] + Ay * g2y[j] + hn * ny[j]);
+      const double gHz = J * (-Ax * g1z[j] + Ay * g2z[j] + hn * nz[j]);
+      const double hsafe = hsv[j] > 0 ? hsv[j] : 1.0;
+      const double hnD = -h / hsafe * H1, iq = iqv[j];  // n·(Q - P) H1; ConormalStep = (-B² n_x, n_y, n_z)/q
+      const double Dx = J * (m_xi * e1x[j] + m_eta * e2x[j] - hnD * B2 * nx[j] * iq);
+      const double Dy = J * (m_xi * e1y[j] + m_eta * e2y[j] + hnD * ny[j] * iq);
+      const double Dz = J * (m_xi * e1z[j] + m_eta * e2z[j] + hnD * nz[j] * iq);
+      // C at the centroid, and the estimate of the linear fit's error (HarmonicSourceGradient).
+      const double qx = px - (ax[j] + bx[j] + cx[j]) / 3, qy = py - (ay[j] + by[j] + cy[j]) / 3,
+                   qz = pz - (az[j] + bz[j] + cz[j]) / 3;
+      const double s_c = qx * qx - B2 * (qy * qy + qz * qz);
+      const double spread = std::max(std::max(std::abs(r0 - s_c), std::abs(r1 - s_c)), std::abs(r2 - s_c));
+      const double s_min = std::min(std::min(s_c, r0), std::min(r1, r2));
+      const double mu2 = mu_j * mu_j, z = mu2 * s_c, z_min = mu2 * std::max(s_min, 0.0);
+      const double estimate = mu2 * mu2 / (12 + 4 * z_min) * spread * spread / 8;
+      flag |= (mu_j != 0 && may_split && estimate > tol) || !(std::abs(z) < 0.5) ? 1 : 0;
+      double f = t[kTerms - 1], f1 = (kTerms - 1) * t[kTerms - 1], f2 = (kTerms - 1) * (kTerms - 2) * t[kTerms - 1];
+#pragma GCC unroll 16
+      for (int n = kTerms - 2; n >= 0; --n) {  // unrolled whole, so that the lane loop vectorises
+        f = f * z + t[n];
+        f1 = n >= 1 ? f1 * z + n * t[n] : f1;
+        f2 = n >= 2 ? f2 * z + n * (n - 1) * t[n] : f2;
+      }
+      const double c0 = f, c1 = mu2 * f1, c2 = mu2 * mu2 * f2;
+      const double Hs = J * H1, Hms = J * Hm1;
+      const double w0 = c0 - c1 * s_c, w2 = c2 * (Hms - s_c * Hs);
+      psi[start + k] = w0 * Hs + c1 * Hms;
+      // ∇H_-1 = -G D, ∇s_c / 2 = G (P - Q_c), G = diag(1, -B², -B²)
+      grad[3 * (start + k)] = w0 * gHx - c1 * Dx + 2 * w2 * qx;
+      grad[3 * (start + k) + 1] = w0 * gHy + c1 * B2 * Dy - 2 * w2 * B2 * qy;
+      grad[3 * (start + k) + 2] = w0 * gHz + c1 * B2 * Dz - 2 * w2 * B2 * qz;
+      bad[k] = flag;
+    }
+    triangles += m;
+    for (std::size_t k = 0; k < m; ++k) {
+      if (!bad[k]) continue;
+      const int j = id[start + k];
+      const HarmonicSourceIntegral r = HarmonicSourceGradient(S.frames_[j], S.a_[j], S.b_[j], S.c_[j], p, false,
+                                                              mu_of_source ? mu_of_source[j] : mu, options);
+      psi[start + k] = r.psi;
+      grad[3 * (start + k)] = r.grad.x;
+      grad[3 * (start + k) + 1] = r.grad.y;
+      grad[3 * (start + k) + 2] = r.grad.z;
+      triangles += static_cast<std::size_t>(r.triangles) - 1;
+      ++scalar;
+    }
+  }
+  return scalar;
+}
+
+void HarmonicSourceBatchScalar(const SourcePanelSet& set, std::span<const int> idx, const Point3& p, double mu,
+                               const double* mu_of_source, const HarmonicKernelOptions& options, std::span<double> psi,
+                               std::span<double> grad) {
+  for (std::size_t k = 0; k < idx.size(); ++k) {
+    const int j = idx[k];
+    const HarmonicSourceIntegral r = HarmonicSourceGradient(set.frames_[j], set.a_[j], set.b_[j], set.c_[j], p, false,
+                                                            mu_of_source ? mu_of_source[j] : mu, options);
+    psi[k] = r.psi;
+    grad[3 * k] = r.grad.x;
+    grad[3 * k + 1] = r.grad.y;
+    grad[3 * k + 2] = r.grad.z;
   }
 }
 

@@ -18,6 +18,7 @@ struct Case {
   SourcePanelSet set;
   std::vector<int> idx;
   std::vector<double> term_scale;  // size of the terms summed into ∇H1: round-off is relative to it
+  std::vector<double> potential_scale;  // the same for H1
 };
 
 // J (Σ|F1_i| (|Ge1| + |Ge2|) + |hH3| B/√q): the terms of ∇H1 before they cancel.
@@ -31,13 +32,23 @@ double TermScale(const SupersonicPanelFrame& f, const Point3& a, const Point3& b
   return f.J * s;
 }
 
+// J (Σ|a_i F1_i| + |h hH3|): the terms of H1 (and so of Ψ) before they cancel.
+double PotentialScale(const SupersonicPanelFrame& f, const Point3& a, const Point3& b, const Point3& c,
+                      const Point3& p) {
+  const LocalPosition loc = ToLocal(f, a, b, c, p);
+  const LocalTriangleIntegrals li = IntegrateLocalTriangle(loc.v, loc.h, true);
+  double s = std::abs(loc.h * li.hH3);
+  for (int i = 0; i < 3; ++i) s += std::abs(li.a[i] * li.F1[i]);
+  return f.J * s;
+}
+
 // Random subinclined triangles upstream of P = (0, 0, 0) at distances that put some fully in
 // its cone, some across its Mach cone and some outside.
 Case RandomCase(double M, unsigned seed, int n, bool near_sonic_edges) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> U(-1, 1);
   const double B = std::sqrt(M * M - 1);
-  Case c{SourcePanelSet(B), {}, {}};
+  Case c{SourcePanelSet(B), {}, {}, {}};
   while (static_cast<int>(c.set.size()) < n) {
     const Point3 o{-3 - 2 * U(rng), 1.2 * U(rng) / B * 3, 1.2 * U(rng) / B * 3};
     Point3 a{o.x + 0.3 * U(rng), o.y + 0.3 * U(rng), o.z + 0.3 * U(rng)};
@@ -51,6 +62,7 @@ Case RandomCase(double M, unsigned seed, int n, bool near_sonic_edges) {
     c.idx.push_back(static_cast<int>(c.set.size()));
     c.set.Add(f, a, b, d);
     c.term_scale.push_back(TermScale(f, a, b, d, {0, 0, 0}));
+    c.potential_scale.push_back(PotentialScale(f, a, b, d, {0, 0, 0}));
   }
   return c;
 }
@@ -82,6 +94,51 @@ TEST(SourceGradientBatch, EqualsTheScalarKernelPairByPair) {
   std::printf("worst relative difference %.3g\n", worst);
   // Both paths are exercised.
   EXPECT_GT(vector_pairs, total / 5);
+  EXPECT_LT(vector_pairs, total);
+}
+
+TEST(HarmonicSourceBatch, EqualsTheScalarKernelPairByPair) {
+  std::size_t vector_pairs = 0, total = 0;
+  double worst = 0;
+  for (double M : {1.2, 2.0, 6.0, 20.0})
+    for (bool near_sonic : {false, true})
+      for (double mu : {0.0, 0.02, 0.1, 0.25}) {
+        Case c = RandomCase(M, 11 + static_cast<unsigned>(M), 500, near_sonic);
+        std::vector<double> mu_of(c.idx.size());  // per source: as the source-Mach assembly passes them
+        for (std::size_t k = 0; k < mu_of.size(); ++k) mu_of[k] = mu * (0.5 + static_cast<double>(k % 7) / 6);
+        for (const double* per_source :
+             {static_cast<const double*>(nullptr), static_cast<const double*>(mu_of.data())}) {
+          const std::size_t n = c.idx.size();
+          std::vector<double> psi(n), grad(3 * n), psi_ref(n), grad_ref(3 * n);
+          SourceBatchScratch scratch;
+          const Point3 p{0, 0, 0};
+          std::size_t triangles = 0;
+          const HarmonicKernelOptions options;
+          const std::size_t scalar =
+              HarmonicSourceBatch(c.set, c.idx, p, mu, per_source, options, psi, grad, triangles, scratch);
+          HarmonicSourceBatchScalar(c.set, c.idx, p, mu, per_source, options, psi_ref, grad_ref);
+          EXPECT_GE(triangles, n);
+          for (std::size_t k = 0; k < n; ++k) {
+            const double gnorm = c.term_scale[k] + std::abs(grad_ref[3 * k]) + std::abs(grad_ref[3 * k + 1]) +
+                                 std::abs(grad_ref[3 * k + 2]);
+            for (int e = 0; e < 3; ++e) {
+              const double d = std::abs(grad[3 * k + e] - grad_ref[3 * k + e]);
+              worst = std::max(worst, gnorm > 0 ? d / gnorm : d);
+              ASSERT_LE(d, 1e-11 * gnorm) << "M " << M << " mu " << mu << " pair " << k << " component " << e << ": "
+                                          << grad[3 * k + e] << " vs " << grad_ref[3 * k + e];
+            }
+            const double pnorm = std::abs(psi_ref[k]) + c.potential_scale[k];
+            ASSERT_LE(std::abs(psi[k] - psi_ref[k]), 1e-11 * pnorm)
+                << "M " << M << " mu " << mu << " pair " << k << ": " << psi[k] << " vs " << psi_ref[k];
+          }
+          vector_pairs += n - scalar;
+          total += n;
+        }
+      }
+  std::printf("worst relative difference %.3g, %zu of %zu pairs vectorised\n", worst, vector_pairs, total);
+  // Both paths are exercised (these random triangles are large for their distance, so many need
+  // subdivision at the larger μ; the assembly's pairs are mostly vectorised).
+  EXPECT_GT(vector_pairs, total / 10);
   EXPECT_LT(vector_pairs, total);
 }
 

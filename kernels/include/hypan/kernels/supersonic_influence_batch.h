@@ -12,6 +12,7 @@
 #include <span>
 #include <vector>
 
+#include "hypan/kernels/harmonic_influence.h"
 #include "hypan/kernels/supersonic_influence.h"
 
 namespace hypan::kernels {
@@ -31,12 +32,20 @@ class SourcePanelSet {
                                          std::span<double>, struct SourceBatchScratch&);
   friend void SourceGradientBatchScalar(const SourcePanelSet&, std::span<const int>, const Point3&,
                                         std::span<double>);
+  friend std::size_t HarmonicSourceBatch(const SourcePanelSet&, std::span<const int>, const Point3&, double,
+                                         const double*, const HarmonicKernelOptions&, std::span<double>,
+                                         std::span<double>, std::size_t&, struct SourceBatchScratch&);
+  friend void HarmonicSourceBatchScalar(const SourcePanelSet&, std::span<const int>, const Point3&, double,
+                                        const double*, const HarmonicKernelOptions&, std::span<double>,
+                                        std::span<double>);
   double B_;
   std::vector<SupersonicPanelFrame> frames_;
   std::vector<Point3> a_, b_, c_;
   // SoA copies: vertices, G e1, G e2, n, J, B/sqrt(q).
   std::vector<double> ax_, ay_, az_, bx_, by_, bz_, cx_, cy_, cz_;
   std::vector<double> g1x_, g1y_, g1z_, g2x_, g2y_, g2z_, nx_, ny_, nz_, J_, hs_;
+  // For the harmonic moments: e1, e2, each frame's B and 1/q.
+  std::vector<double> e1x_, e1y_, e1z_, e2x_, e2y_, e2z_, B_of_, inv_q_;
 };
 
 // Reusable work arrays (one per thread).
@@ -54,6 +63,21 @@ std::size_t SourceGradientBatch(const SourcePanelSet& set, std::span<const int> 
 // The same with the scalar SourceGradient for every pair: the reference, and the benchmark's
 // baseline.
 void SourceGradientBatchScalar(const SourcePanelSet& set, std::span<const int> idx, const Point3& p,
+                               std::span<double> grad);
+
+// The harmonic kernel (harmonic_influence.h: Ψ and ∇Ψ) of panels idx[k] at p into psi[k] and
+// grad[3k .. 3k+2], with μ = mu_of_source[idx[k]] (or `mu` where that is null). Vectorised where
+// the steady batch is and one triangle suffices (no subdivision by `options`, |μ²s_c| < 1/2 for
+// the series of C, no near-sonic edge |b| < 1e-2 for ∫R ds); every other pair takes the scalar
+// HarmonicSourceGradient. P must not lie on any of the panels. Adds the sub-triangles integrated
+// to `triangles`; returns the number of pairs that took the scalar path.
+std::size_t HarmonicSourceBatch(const SourcePanelSet& set, std::span<const int> idx, const Point3& p, double mu,
+                                const double* mu_of_source, const HarmonicKernelOptions& options, std::span<double> psi,
+                                std::span<double> grad, std::size_t& triangles, SourceBatchScratch& scratch);
+
+// The same with the scalar HarmonicSourceGradient for every pair: the reference.
+void HarmonicSourceBatchScalar(const SourcePanelSet& set, std::span<const int> idx, const Point3& p, double mu,
+                               const double* mu_of_source, const HarmonicKernelOptions& options, std::span<double> psi,
                                std::span<double> grad);
 
 }  // namespace hypan::kernels
