@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <numeric>
 
 #include <fmt/format.h>
 
@@ -129,6 +130,14 @@ InfluenceMatrices AssembleSteadyInfluence(const Panels& p, std::span<const char>
   kernels::SourcePanelSet set(std::sqrt(mach * mach - 1));
   for (std::size_t j = 0; j < n; ++j) set.Add(g.frames[j], g.vertices[j][0], g.vertices[j][1], g.vertices[j][2]);
 
+  // Receiver Mach numbers: rows in order of M_i, so that a thread rebuilds its source set only when
+  // M_i changes (a curved ring's two triangles of a quad can alternate between two values).
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  if (receiver_mach)
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return panel_mach[a] < panel_mach[b]; });
+
   std::size_t evaluations = 0;
 #pragma omp parallel reduction(+ : evaluations)
   {
@@ -159,7 +168,8 @@ InfluenceMatrices AssembleSteadyInfluence(const Panels& p, std::span<const char>
       return *row_set;
     };
 #pragma omp for schedule(dynamic, 16)
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t row = 0; row < n; ++row) {
+      const std::size_t i = order[row];
       const std::size_t begin = A.offsets[i];
       if (!active[i]) {
         for (auto* values : {&A.values, &out.tangent1, &out.tangent2})
