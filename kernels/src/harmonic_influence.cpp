@@ -47,15 +47,8 @@ CosOfRoot EvaluateCosOfRoot(double mu, double s) {
   const double mu2 = mu * mu, z = mu2 * s;
   double f, f1, f2;
   if (std::abs(z) < 0.5) {
-    // f(z) = Σ t_n z^n, t_n = (-1)^n / (2n)!; 12 terms leave < 1e-22 at |z| = 0.5. The
-    // coefficients are built once, at compile time (divisions per call were ~10 % of the kernel).
-    constexpr int kTerms = 12;
-    static constexpr std::array<double, kTerms> t = [] {
-      std::array<double, kTerms> c{};
-      c[0] = 1;
-      for (int n = 1; n < kTerms; ++n) c[n] = -c[n - 1] / ((2.0 * n - 1) * (2.0 * n));
-      return c;
-    }();
+    constexpr int kTerms = kCosOfRootTerms;
+    constexpr const std::array<double, kTerms>& t = kCosOfRootSeries;
     f = f1 = f2 = 0;
     for (int n = kTerms - 1; n >= 0; --n) f = f * z + t[n];
     for (int n = kTerms - 1; n >= 1; --n) f1 = f1 * z + n * t[n];

@@ -36,9 +36,73 @@ void SourcePanelSet::Add(const SupersonicPanelFrame& f, const Point3& a, const P
   inv_q_.push_back(f.status == PanelInclination::kSubinclined ? 1 / f.q : 0.0);
 }
 
+// Raw pointers to a set's arrays, for the lane loops (gathers by index).
+struct SourcePanelArrays {
+  explicit SourcePanelArrays(const SourcePanelSet& S)
+      : ax(S.ax_.data()),
+        ay(S.ay_.data()),
+        az(S.az_.data()),
+        bx(S.bx_.data()),
+        by(S.by_.data()),
+        bz(S.bz_.data()),
+        cx(S.cx_.data()),
+        cy(S.cy_.data()),
+        cz(S.cz_.data()),
+        g1x(S.g1x_.data()),
+        g1y(S.g1y_.data()),
+        g1z(S.g1z_.data()),
+        g2x(S.g2x_.data()),
+        g2y(S.g2y_.data()),
+        g2z(S.g2z_.data()),
+        e1x(S.e1x_.data()),
+        e1y(S.e1y_.data()),
+        e1z(S.e1z_.data()),
+        e2x(S.e2x_.data()),
+        e2y(S.e2y_.data()),
+        e2z(S.e2z_.data()),
+        nx(S.nx_.data()),
+        ny(S.ny_.data()),
+        nz(S.nz_.data()),
+        J(S.J_.data()),
+        hs(S.hs_.data()),
+        B(S.B_of_.data()),
+        inv_q(S.inv_q_.data()) {}
+  const double *ax, *ay, *az, *bx, *by, *bz, *cx, *cy, *cz, *g1x, *g1y, *g1z, *g2x, *g2y, *g2z;
+  const double *e1x, *e1y, *e1z, *e2x, *e2y, *e2z, *nx, *ny, *nz, *J, *hs, *B, *inv_q;
+};
+
 namespace {
 
 constexpr std::size_t kChunk = 128;
+
+// One source's vertices in P's local frame (ξ = Ge1·(Q - P), η = -Ge2·(Q - P)), its h, the
+// vertices' R², and whether the triangle lies strictly inside P's upstream cone (with a margin: no
+// clipping anywhere on it; then R = √R² at the vertices, else 1 as a harmless placeholder).
+struct LaneTriangle {
+  double x0, y0, x1, y1, x2, y2, h, r0, r1, r2, R0, R1, R2, area2, s;
+  bool inside;
+};
+inline __attribute__((always_inline)) LaneTriangle LocalTriangle(const SourcePanelArrays& v, int j, double px,
+                                                                 double py, double pz) {
+  LaneTriangle t;
+  const double dax = v.ax[j] - px, day = v.ay[j] - py, daz = v.az[j] - pz;
+  const double dbx = v.bx[j] - px, dby = v.by[j] - py, dbz = v.bz[j] - pz;
+  const double dcx = v.cx[j] - px, dcy = v.cy[j] - py, dcz = v.cz[j] - pz;
+  t.x0 = v.g1x[j] * dax + v.g1y[j] * day + v.g1z[j] * daz, t.y0 = -(v.g2x[j] * dax + v.g2y[j] * day + v.g2z[j] * daz);
+  t.x1 = v.g1x[j] * dbx + v.g1y[j] * dby + v.g1z[j] * dbz, t.y1 = -(v.g2x[j] * dbx + v.g2y[j] * dby + v.g2z[j] * dbz);
+  t.x2 = v.g1x[j] * dcx + v.g1y[j] * dcy + v.g1z[j] * dcz, t.y2 = -(v.g2x[j] * dcx + v.g2y[j] * dcy + v.g2z[j] * dcz);
+  t.h = -v.hs[j] * (v.nx[j] * dax + v.ny[j] * day + v.nz[j] * daz);
+  t.r0 = t.x0 * t.x0 - t.y0 * t.y0 - t.h * t.h;
+  t.r1 = t.x1 * t.x1 - t.y1 * t.y1 - t.h * t.h;
+  t.r2 = t.x2 * t.x2 - t.y2 * t.y2 - t.h * t.h;
+  t.inside = t.x0 < 0 && t.x1 < 0 && t.x2 < 0 && t.r0 > 1e-10 * t.x0 * t.x0 && t.r1 > 1e-10 * t.x1 * t.x1 &&
+             t.r2 > 1e-10 * t.x2 * t.x2;
+  t.R0 = std::sqrt(t.inside ? t.r0 : 1.0), t.R1 = std::sqrt(t.inside ? t.r1 : 1.0),
+  t.R2 = std::sqrt(t.inside ? t.r2 : 1.0);
+  t.area2 = (t.x1 - t.x0) * (t.y2 - t.y0) - (t.y1 - t.y0) * (t.x2 - t.x0);
+  t.s = t.area2 < 0 ? -1.0 : 1.0;
+  return t;
+}
 
 // One edge (x1, y1) -> (x2, y2) of a triangle with orientation s (+1 counter-clockwise), both
 // ends strictly inside the cone (R1, R2 > 0): adds ν F1 to (ax, ay) and the edge's hH3 angle
@@ -105,13 +169,9 @@ inline __attribute__((always_inline)) void Edge(double x1, double y1, double R1,
 std::size_t SourceGradientBatch(const SourcePanelSet& set, std::span<const int> idx, const Point3& p,
                                 std::span<double> grad, SourceBatchScratch& scratch) {
   const SourcePanelSet& S = set;
-  const double* ax = S.ax_.data(), *ay = S.ay_.data(), *az = S.az_.data();
-  const double* bx = S.bx_.data(), *by = S.by_.data(), *bz = S.bz_.data();
-  const double* cx = S.cx_.data(), *cy = S.cy_.data(), *cz = S.cz_.data();
-  const double* g1x = S.g1x_.data(), *g1y = S.g1y_.data(), *g1z = S.g1z_.data();
-  const double* g2x = S.g2x_.data(), *g2y = S.g2y_.data(), *g2z = S.g2z_.data();
-  const double* nx = S.nx_.data(), *ny = S.ny_.data(), *nz = S.nz_.data();
-  const double* Jv = S.J_.data(), *hsv = S.hs_.data();
+  const SourcePanelArrays v(S);
+  const double *g1x = v.g1x, *g1y = v.g1y, *g1z = v.g1z, *g2x = v.g2x, *g2y = v.g2y, *g2z = v.g2z;
+  const double *nx = v.nx, *ny = v.ny, *nz = v.nz, *Jv = v.J, *hsv = v.hs;
   const double px = p.x, py = p.y, pz = p.z;
   const int* id = idx.data();
   double* out = grad.data();
@@ -123,21 +183,11 @@ std::size_t SourceGradientBatch(const SourcePanelSet& set, std::span<const int> 
 #pragma omp simd
     for (std::size_t k = 0; k < m; ++k) {
       const int j = id[start + k];
-      // Local coordinates of the vertices relative to P: ξ = Ge1·(Q - P), η = -Ge2·(Q - P).
-      const double dax = ax[j] - px, day = ay[j] - py, daz = az[j] - pz;
-      const double dbx = bx[j] - px, dby = by[j] - py, dbz = bz[j] - pz;
-      const double dcx = cx[j] - px, dcy = cy[j] - py, dcz = cz[j] - pz;
-      const double x0 = g1x[j] * dax + g1y[j] * day + g1z[j] * daz, y0 = -(g2x[j] * dax + g2y[j] * day + g2z[j] * daz);
-      const double x1 = g1x[j] * dbx + g1y[j] * dby + g1z[j] * dbz, y1 = -(g2x[j] * dbx + g2y[j] * dby + g2z[j] * dbz);
-      const double x2 = g1x[j] * dcx + g1y[j] * dcy + g1z[j] * dcz, y2 = -(g2x[j] * dcx + g2y[j] * dcy + g2z[j] * dcz);
-      const double h = -hsv[j] * (nx[j] * dax + ny[j] * day + nz[j] * daz);
-      const double r0 = x0 * x0 - y0 * y0 - h * h, r1 = x1 * x1 - y1 * y1 - h * h, r2 = x2 * x2 - y2 * y2 - h * h;
-      // Strictly inside the upstream cone, with a margin: no clipping anywhere on the triangle.
-      const bool inside = x0 < 0 && x1 < 0 && x2 < 0 && r0 > 1e-10 * x0 * x0 && r1 > 1e-10 * x1 * x1 &&
-                          r2 > 1e-10 * x2 * x2;
-      const double R0 = std::sqrt(inside ? r0 : 1.0), R1 = std::sqrt(inside ? r1 : 1.0), R2 = std::sqrt(inside ? r2 : 1.0);
-      const double area2 = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0);
-      const double s = area2 < 0 ? -1.0 : 1.0;
+      const LaneTriangle T = LocalTriangle(v, j, px, py, pz);
+      const double x0 = T.x0, y0 = T.y0, x1 = T.x1, y1 = T.y1, x2 = T.x2, y2 = T.y2, h = T.h;
+      const double R0 = T.R0, R1 = T.R1, R2 = T.R2, s = T.s;
+      const bool inside = T.inside;
+      const double area2 = T.area2;
       int flag = inside && area2 != 0 ? 0 : 1;
       double Ax = 0, Ay = 0, angle = 0, unused = 0;
       Edge<false>(x0, y0, R0, x1, y1, R1, h, s, Ax, Ay, angle, flag, unused, unused, unused, unused);
@@ -178,26 +228,18 @@ std::size_t HarmonicSourceBatch(const SourcePanelSet& set, std::span<const int> 
                                 const double* mu_of_source, const HarmonicKernelOptions& options, std::span<double> psi,
                                 std::span<double> grad, std::size_t& triangles, SourceBatchScratch& scratch) {
   const SourcePanelSet& S = set;
-  const double *ax = S.ax_.data(), *ay = S.ay_.data(), *az = S.az_.data();
-  const double *bx = S.bx_.data(), *by = S.by_.data(), *bz = S.bz_.data();
-  const double *cx = S.cx_.data(), *cy = S.cy_.data(), *cz = S.cz_.data();
-  const double *g1x = S.g1x_.data(), *g1y = S.g1y_.data(), *g1z = S.g1z_.data();
-  const double *g2x = S.g2x_.data(), *g2y = S.g2y_.data(), *g2z = S.g2z_.data();
-  const double *e1x = S.e1x_.data(), *e1y = S.e1y_.data(), *e1z = S.e1z_.data();
-  const double *e2x = S.e2x_.data(), *e2y = S.e2y_.data(), *e2z = S.e2z_.data();
-  const double *nx = S.nx_.data(), *ny = S.ny_.data(), *nz = S.nz_.data();
-  const double *Jv = S.J_.data(), *hsv = S.hs_.data(), *Bv = S.B_of_.data(), *iqv = S.inv_q_.data();
+  const SourcePanelArrays v(S);
+  const double *ax = v.ax, *ay = v.ay, *az = v.az, *bx = v.bx, *by = v.by, *bz = v.bz, *cx = v.cx, *cy = v.cy,
+               *cz = v.cz;
+  const double *g1x = v.g1x, *g1y = v.g1y, *g1z = v.g1z, *g2x = v.g2x, *g2y = v.g2y, *g2z = v.g2z;
+  const double *e1x = v.e1x, *e1y = v.e1y, *e1z = v.e1z, *e2x = v.e2x, *e2y = v.e2y, *e2z = v.e2z;
+  const double *nx = v.nx, *ny = v.ny, *nz = v.nz, *Jv = v.J, *hsv = v.hs, *Bv = v.B, *iqv = v.inv_q;
   const double px = p.x, py = p.y, pz = p.z;
   const double tol = options.tolerance;
   const bool may_split = options.max_level > 0;
-  // C(z) = Σ t_n z^n, t_n = (-1)^n / (2n)!, as EvaluateCosOfRoot for |z| < 1/2.
-  constexpr int kTerms = 12;
-  static constexpr std::array<double, kTerms> t = [] {
-    std::array<double, kTerms> c{};
-    c[0] = 1;
-    for (int n = 1; n < kTerms; ++n) c[n] = -c[n - 1] / ((2.0 * n - 1) * (2.0 * n));
-    return c;
-  }();
+  // C(z) by its series, as EvaluateCosOfRoot for |z| < 1/2.
+  constexpr int kTerms = kCosOfRootTerms;
+  constexpr const std::array<double, kTerms>& t = kCosOfRootSeries;
   const int* id = idx.data();
   scratch.fallback.assign(kChunk, 0);
   scratch.buf.assign(kChunk, mu);
@@ -212,20 +254,11 @@ std::size_t HarmonicSourceBatch(const SourcePanelSet& set, std::span<const int> 
     for (std::size_t k = 0; k < m; ++k) {
       const int j = id[start + k];
       const double mu_j = mu_lane[k], B = Bv[j], B2 = B * B;
-      const double dax = ax[j] - px, day = ay[j] - py, daz = az[j] - pz;
-      const double dbx = bx[j] - px, dby = by[j] - py, dbz = bz[j] - pz;
-      const double dcx = cx[j] - px, dcy = cy[j] - py, dcz = cz[j] - pz;
-      const double x0 = g1x[j] * dax + g1y[j] * day + g1z[j] * daz, y0 = -(g2x[j] * dax + g2y[j] * day + g2z[j] * daz);
-      const double x1 = g1x[j] * dbx + g1y[j] * dby + g1z[j] * dbz, y1 = -(g2x[j] * dbx + g2y[j] * dby + g2z[j] * dbz);
-      const double x2 = g1x[j] * dcx + g1y[j] * dcy + g1z[j] * dcz, y2 = -(g2x[j] * dcx + g2y[j] * dcy + g2z[j] * dcz);
-      const double h = -hsv[j] * (nx[j] * dax + ny[j] * day + nz[j] * daz);
-      const double r0 = x0 * x0 - y0 * y0 - h * h, r1 = x1 * x1 - y1 * y1 - h * h, r2 = x2 * x2 - y2 * y2 - h * h;
-      const bool inside =
-          x0 < 0 && x1 < 0 && x2 < 0 && r0 > 1e-10 * x0 * x0 && r1 > 1e-10 * x1 * x1 && r2 > 1e-10 * x2 * x2;
-      const double R0 = std::sqrt(inside ? r0 : 1.0), R1 = std::sqrt(inside ? r1 : 1.0),
-                   R2 = std::sqrt(inside ? r2 : 1.0);
-      const double area2 = (x1 - x0) * (y2 - y0) - (y1 - y0) * (x2 - x0);
-      const double s = area2 < 0 ? -1.0 : 1.0;
+      const LaneTriangle T = LocalTriangle(v, j, px, py, pz);
+      const double x0 = T.x0, y0 = T.y0, x1 = T.x1, y1 = T.y1, x2 = T.x2, y2 = T.y2, h = T.h;
+      const double r0 = T.r0, r1 = T.r1, r2 = T.r2, R0 = T.R0, R1 = T.R1, R2 = T.R2, s = T.s;
+      const bool inside = T.inside;
+      const double area2 = T.area2;
       int flag = inside && area2 != 0 && hsv[j] > 0 ? 0 : 1;
       double Ax = 0, Ay = 0, angle = 0, aF1 = 0, aFm1 = 0, nxFm1 = 0, nyFm1 = 0;
       Edge<true>(x0, y0, R0, x1, y1, R1, h, s, Ax, Ay, angle, flag, aF1, aFm1, nxFm1, nyFm1);

@@ -16,6 +16,8 @@
 // ½ C''(R² - s_c)²; a triangle whose estimate of it exceeds `tolerance` is split at its edge
 // midpoints (for integration only) up to `max_level` times. At μ = 0 the result is the steady
 // H1 and ∇H1 exactly (the same operations, C = 1, C' = C'' = 0).
+#include <array>
+
 #include "hypan/kernels/supersonic_influence.h"
 
 namespace hypan::kernels {
@@ -24,6 +26,15 @@ struct HarmonicKernelOptions {
   double tolerance = 1e-4;  // estimated |error| of C over a (sub)triangle: relative error of Ψ
   int max_level = 4;        // at most 4^max_level sub-triangles per panel and point
 };
+
+// f(z) = cos(√z) = Σ t_n z^n, t_n = (-1)^n / (2n)!, for |z| < 1/2: 12 terms leave < 1e-22.
+inline constexpr int kCosOfRootTerms = 12;
+inline constexpr std::array<double, kCosOfRootTerms> kCosOfRootSeries = [] {
+  std::array<double, kCosOfRootTerms> c{};
+  c[0] = 1;
+  for (int n = 1; n < kCosOfRootTerms; ++n) c[n] = -c[n - 1] / ((2.0 * n - 1) * (2.0 * n));
+  return c;
+}();
 
 // C(s), C'(s), C''(s) of C(s) = cos(μ√s) (cosh(μ√-s) for s < 0), by series near s = 0.
 struct CosOfRoot {

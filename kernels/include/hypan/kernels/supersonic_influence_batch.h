@@ -38,6 +38,7 @@ class SourcePanelSet {
   friend void HarmonicSourceBatchScalar(const SourcePanelSet&, std::span<const int>, const Point3&, double,
                                         const double*, const HarmonicKernelOptions&, std::span<double>,
                                         std::span<double>);
+  friend struct SourcePanelArrays;  // the kernels' raw view of the arrays below
   double B_;
   std::vector<SupersonicPanelFrame> frames_;
   std::vector<Point3> a_, b_, c_;
