@@ -65,10 +65,11 @@ HarmonicInfluence AssembleHarmonicInfluence(const Panels& p, std::span<const cha
   out.tangent2.resize(nnz);
   out.potential.resize(nnz);
 
-  // Sources in SoA form for the vectorised kernel, with each source's μ (source Mach numbers).
+  // Sources in SoA form for the vectorised kernel, with each source's μ (source Mach numbers; with
+  // receiver Mach numbers each thread builds its own set per M_i below).
   kernels::SourcePanelSet set(std::sqrt(mach * mach - 1));
   std::vector<double> source_mu(n);
-  for (std::size_t j = 0; j < n; ++j) {
+  for (std::size_t j = 0; j < n && !receiver_mach; ++j) {
     set.Add(g.frames[j], g.vertices[j][0], g.vertices[j][1], g.vertices[j][2]);
     source_mu[j] = rates[j].mu;
   }

@@ -590,7 +590,6 @@ class Cli(unittest.TestCase):
     def test_killed_run_resumes_to_the_same_file(self):
         import h5py
         import signal
-        import time
         name = self.write_job(self.SWEEP_JOB)
         with tempfile.TemporaryDirectory() as d:
             ref = Path(d) / "ref.h5"
@@ -598,11 +597,17 @@ class Cli(unittest.TestCase):
             for sig in (signal.SIGKILL, signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
                 out = Path(d) / f"run{int(sig)}.h5"
                 parts = Path(str(out) + ".parts")
-                proc = subprocess.Popen([HYPAN, "run", name, "--out", str(out), "--quiet"],
+                proc = subprocess.Popen([HYPAN, "run", name, "--out", str(out)],
                                         stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-                deadline = time.time() + 60
-                while time.time() < deadline and len(list(parts.glob("group_*.h5"))) < 2:
-                    time.sleep(0.02)
+                # No timed poll: the groups run one after another (1,920 panels), so the third
+                # group's steady model is built only after the second group's part is written.
+                started = []
+                for line in proc.stderr:
+                    if "assembled and factored in" in line:
+                        started.append(line)
+                        if len(started) == 3:
+                            break
+                self.assertEqual(len(started), 3, "the run ended before its third group")
                 if sig == signal.SIGTERM:  # a second run on the same file meanwhile: refused, names the holder
                     p = run("run", name, "--out", str(out), "--resume", "--quiet")
                     self.assertEqual(p.returncode, 2, p.stderr)
