@@ -38,6 +38,7 @@ find_package(CLI11 REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(EXPAT REQUIRED)            # libexpat: the VTK XML (.vtp) mesh reader
 find_package(spdlog REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(MPI REQUIRED COMPONENTS C)    # Open MPI 4.1: ranks of `mpirun -n N hypan run`   # serial 1.10; the C API behind batch/hdf5_file (RAII)

@@ -9,14 +9,15 @@ add_executable(hypan_bench
   steady_linear_benchmark.cpp
   unsteady_linear_benchmark.cpp
   unified_benchmark.cpp
-  blunt_benchmark.cpp)
+  blunt_benchmark.cpp
+  sweep_benchmark.cpp)
 target_include_directories(hypan_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # tests/support
-target_link_libraries(hypan_bench PRIVATE hypan::engine hypan::options benchmark::benchmark_main)
+target_link_libraries(hypan_bench PRIVATE hypan::batch hypan::engine hypan::options fmt::fmt benchmark::benchmark_main)
 
 if(HYPAN_BUILD_TESTS)
   add_test(NAME bench_ratio_check
            COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/compare
-                   --run $<TARGET_FILE:hypan_bench> --filter "BM_Calibration|BM_ConeSolve|BM_ConeRow|BM_ConeRates/20/100|BM_DodQuery/embree:./kpanels:10/wide:1/mach:6|BM_SourceGradientBatch/simd:./mach:3|BM_HarmonicSourceBatch/simd:./mach:3|BM_Unified(Steady|Harmonic)Case/unified:2"
+                   --run $<TARGET_FILE:hypan_bench> --filter "BM_Calibration|BM_ConeSolve|BM_ConeRow|BM_ConeRates/20/100|BM_DodQuery/embree:./kpanels:10/wide:1/mach:6|BM_SourceGradientBatch/simd:./mach:3|BM_HarmonicSourceBatch/simd:./mach:3|BM_Unified(Steady|Harmonic)Case/unified:2|BM_SweepThroughput"
                    --baseline ${CMAKE_CURRENT_SOURCE_DIR}/baselines/ratios.json)
   set_tests_properties(bench_ratio_check PROPERTIES LABELS bench RUN_SERIAL TRUE TIMEOUT 300)
 endif()

@@ -11,6 +11,8 @@ add_library(hypan_engine STATIC
   src/cone_theory.cpp
   src/surface_mesh.cpp
   src/mesh_io.cpp
+  src/vtk_legacy_reader.cpp
+  src/vtp_reader.cpp
   src/bodies.cpp
   src/panels.cpp
   src/domain_of_dependence.cpp
@@ -20,6 +22,7 @@ add_library(hypan_engine STATIC
   src/influence_assembly.cpp
   src/planar_quads.cpp
   src/steady_linear.cpp
+  src/surface_fields.cpp
   src/harmonic_assembly.cpp
   src/motion.cpp
   src/unsteady_linear.cpp
@@ -33,4 +36,5 @@ add_library(hypan::engine ALIAS hypan_engine)
 target_include_directories(hypan_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 set_target_properties(hypan_engine PROPERTIES EXPORT_NAME engine)
-target_link_libraries(hypan_engine PUBLIC hypan::kernels Eigen3::Eigen PRIVATE hypan::options fmt::fmt OpenMP::OpenMP_CXX embree)
+target_link_libraries(hypan_engine PUBLIC hypan::kernels Eigen3::Eigen PRIVATE hypan::options fmt::fmt OpenMP::OpenMP_CXX embree
+                                           EXPAT::EXPAT)

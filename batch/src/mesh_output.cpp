@@ -120,11 +120,14 @@ void WriteVtp(const engine::SurfaceMesh& m, const std::string& path, const std::
   for (int c : m.component) s += fmt::format("{}\n", c);
   s += "</DataArray>\n";
   for (const auto& a : cell_arrays) {
-    if (a.values->size() != m.triangles.size())
-      throw std::runtime_error(fmt::format("{}: array '{}' has {} values for {} panels", path, a.name,
-                                           a.values->size(), m.triangles.size()));
-    s += fmt::format("<DataArray type=\"Float64\" Name=\"{}\" format=\"ascii\">\n", a.name);
-    for (double v : *a.values) s += fmt::format("{:.17g}\n", v);
+    const auto width = static_cast<std::size_t>(a.components);
+    if (a.components < 1 || a.values->size() != width * m.triangles.size())
+      throw std::runtime_error(fmt::format("{}: array '{}' has {} values for {} panels of {} components", path, a.name,
+                                           a.values->size(), m.triangles.size(), a.components));
+    s += fmt::format("<DataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"{}\" format=\"ascii\">\n", a.name,
+                     a.components);
+    for (std::size_t i = 0; i < a.values->size(); ++i)
+      s += fmt::format("{:.17g}{}", (*a.values)[i], (i + 1) % width == 0 ? "\n" : " ");
     s += "</DataArray>\n";
   }
   s += "</CellData>\n</Piece>\n</PolyData>\n";

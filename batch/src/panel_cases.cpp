@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <numbers>
@@ -22,6 +23,7 @@
 #include "hypan/engine/method_defaults.h"
 #include "hypan/engine/panels.h"
 #include "hypan/engine/steady_linear.h"
+#include "hypan/engine/surface_fields.h"
 #include "hypan/engine/taylor_maccoll.h"
 #include "hypan/engine/unified_model.h"
 #include "hypan/engine/unsteady_linear.h"
@@ -147,6 +149,29 @@ void SetBluntFaces(const MethodSpec& m, const engine::Panels& panels, double mac
                                  count, detach, mach, o.newtonian_cp_max)});
 }
 
+// A named per-panel array of the .vtp (components values per panel).
+struct VtpArray {
+  std::string name;
+  std::vector<double> values;
+  int components = 1;
+};
+
+// The panel fields of one case as .vtp arrays named "<field> <case>".
+void AddFieldArrays(const engine::PanelFields& f, const std::string& case_name, std::vector<VtpArray>& out) {
+  auto vectors = [](const std::vector<Eigen::Vector3d>& v) {
+    std::vector<double> flat;
+    flat.reserve(3 * v.size());
+    for (const auto& x : v) flat.insert(flat.end(), {x.x(), x.y(), x.z()});
+    return flat;
+  };
+  out.push_back({"velocity " + case_name, vectors(f.velocity), 3});
+  out.push_back({"mach_local " + case_name, f.local_mach});
+  out.push_back({"source " + case_name, f.source});
+  out.push_back({"force " + case_name, vectors(f.force), 3});
+  for (std::size_t r = 0; r < f.rule_cp.size(); ++r)
+    out.push_back({fmt::format("Cp_{} {}", engine::kRuleNames[r], case_name), f.rule_cp[r]});
+}
+
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
@@ -229,6 +254,8 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
   const bool unsteady = job.Unsteady();
   std::vector<CpField> motion_cp;  // harmonic panel Cp for the .vtp (not in /cp: one row per case there)
   std::vector<CpField> blunt_faces;  // per Mach number with blunt-face panels: 1 on them, for the .vtp
+  std::vector<VtpArray> case_fields;     // each steady case's panel fields (velocity, σ, rule Cps, ...), for the .vtp
+  std::set<std::string> case_fields_of;  // the cases in case_fields (each (M, α, β) repeats for every k)
   const std::vector<engine::MotionField> motions =
       unsteady ? JobMotions(job, surface.mesh, panels, ref) : std::vector<engine::MotionField>{};
   const int pitch = MotionIndex(motions, "pitch"), plunge = MotionIndex(motions, "plunge");
@@ -267,9 +294,13 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
   const bool rotated = !axes.isIdentity(0);
   const engine::Panels axis_panels = rotated ? engine::RotatedPanels(panels, axes) : engine::Panels{};
   const engine::Panels& model_panels = rotated ? axis_panels : panels;
+  // What a case needs of its model while it lives: the model, its flow and its axes.
+  using WithModel =
+      std::function<void(const engine::SteadyLinearModel&, engine::SteadySurfaceFlow&, const Eigen::Matrix3d&)>;
   // The wind-axis flow at (a, b) with the unified options of its Mach number.
   auto wind_flow = [&](double mach, double a, double b, const engine::SteadyLinearOptions& base_opt,
-                       const engine::UnifiedOptions& mach_unified, std::string& warning) {
+                       const engine::UnifiedOptions& mach_unified, std::string& warning,
+                       const WithModel& with_model = nullptr) {
     const engine::FlowDirection flow = engine::FlowDirectionOf(a, b);
     const Eigen::Matrix3d wind = engine::AxesAlong(flow.v);
     const engine::Panels wp = engine::RotatedPanels(panels, wind);
@@ -281,7 +312,10 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
       o = u.steady;
       warning = u.warning;
     }
-    return engine::SteadyLinearModel(wp, solve_mach, o).SolveDirection(flow.In(wind), a, b);
+    const engine::SteadyLinearModel model(wp, solve_mach, o);
+    engine::SteadySurfaceFlow f = model.SolveDirection(flow.In(wind), a, b);
+    if (with_model) with_model(model, f, wind);
+    return f;
   };
   auto complex_of = [](const engine::ComplexBodyLoads& l, double engine::BodyLoads::*f) {
     return std::complex<double>(l.re.*f, l.im.*f);
@@ -430,21 +464,33 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
           const double a = alpha_deg * kDeg, b = beta_deg * kDeg;
           engine::SteadySurfaceFlow f;
           std::string wind_warning;
+          std::optional<engine::PanelFields> fields;  // for the .vtp
+          const std::string case_name = fmt::format("M={} alpha={} beta={}", mach, alpha_deg, beta_deg);
+          // The base pressure, then the panel fields of the final Cp while the model lives.
+          auto finish = [&](const engine::SteadyLinearModel& m, engine::SteadySurfaceFlow& fl,
+                            const Eigen::Matrix3d& ax) {
+            if (base_loads) {
+              const double cpb = job.method.base_pressure == BasePressure::kVacuum ? vacuum_cp : job.method.base_cp;
+              for (std::size_t i = 0; i < panels.count; ++i)
+                if (panels.component[i] == base) fl.cp[i] = cpb;
+            }
+            if (!options.cp_vtp.empty() && !case_fields_of.contains(case_name))  // once per (M, α, β)
+              fields = engine::ComputePanelFields(m, fl, fl.cp, panels, ax, mach, ref.area);
+          };
           try {
             if (panels.mirror_y && b != 0)
               throw engine::InputError("beta", "a half body (mirrored across y = 0) needs a symmetric flow: beta = 0");
-            f = wind_axes && (a != 0 || b != 0) ? wind_flow(mach, a, b, mach_base, mach_unified, wind_warning)
-                                                : model->SolveDirection(engine::FlowDirectionOf(a, b).In(axes), a, b);
+            if (wind_axes && (a != 0 || b != 0)) {
+              f = wind_flow(mach, a, b, mach_base, mach_unified, wind_warning, finish);
+            } else {
+              f = model->SolveDirection(engine::FlowDirectionOf(a, b).In(axes), a, b);
+              finish(*model, f, axes);
+            }
           } catch (const std::exception& e) {  // input, superinclined (wind axes), detached, numerical
             r.status = "failed";
             r.message = e.what();
             push_failed(r);
             continue;
-          }
-          if (base_loads) {
-            const double cpb = job.method.base_pressure == BasePressure::kVacuum ? vacuum_cp : job.method.base_cp;
-            for (std::size_t i = 0; i < panels.count; ++i)
-              if (panels.component[i] == base) f.cp[i] = cpb;
           }
           engine::BodyLoads l = engine::IntegrateLoads(panels, f.cp, ref, include);
           engine::AddWindAxisLoads(l, a, b);
@@ -530,6 +576,10 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
           r.message = fmt::format("{}", fmt::join(notes, "; "));
           if (options.keep_cp || !options.cp_vtp.empty())
             out.cp_fields.push_back({fmt::format("Cp M={} alpha={} beta={}", mach, alpha_deg, beta_deg), f.cp});
+          if (fields) {
+            AddFieldArrays(*fields, case_name, case_fields);
+            case_fields_of.insert(case_name);
+          }
           out.cases.push_back(r);
         }
       }
@@ -560,9 +610,10 @@ RunResult RunPanelJob(const Job& job, const PanelRunOptions& options) {
       if (!(f.cp.empty() || std::isnan(f.cp.front())) && names.insert(f.name).second) arrays.push_back({f.name, &f.cp});
     for (const auto& f : motion_cp) arrays.push_back({f.name, &f.cp});
     for (const auto& f : blunt_faces) arrays.push_back({f.name, &f.cp});
+    for (const auto& f : case_fields) arrays.push_back({f.name, &f.values, f.components});
     WriteVtp(surface.mesh, options.cp_vtp, arrays);
     if (options.log)
-      options.log(fmt::format("wrote the Cp of {} cases to {}", arrays.size() - blunt_faces.size(), options.cp_vtp));
+      options.log(fmt::format("wrote the Cp and panel fields of {} cases to {}", names.size(), options.cp_vtp));
     if (!options.keep_cp) out.cp_fields.clear();
   }
   return out;

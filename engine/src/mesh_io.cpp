@@ -22,15 +22,12 @@
 #include <fmt/format.h>
 
 #include "hypan/engine/errors.h"
+#include "mesh_io_detail.h"
+#include "vtk_mesh_io.h"
 
 namespace hypan::engine {
-namespace {
+namespace mesh_detail {  // declared in mesh_io_detail.h
 
-// ---------------------------------------------------------------------------------------------
-// Shared helpers
-// ---------------------------------------------------------------------------------------------
-
-// Every reader error goes through here so the message always names the file and the place.
 [[noreturn]] void Fail(const std::string& path, const std::string& where, const std::string& what) {
   throw InputError("mesh", where.empty() ? fmt::format("{}: {}", path, what)
                                          : fmt::format("{}: {}: {}", path, where, what));
@@ -38,7 +35,6 @@ namespace {
 
 std::string Line(std::size_t line) { return fmt::format("line {}", line); }
 
-// A token for an error message: short and printable, since a corrupt file may hold any bytes.
 std::string Quote(std::string_view s) {
   std::string out = "'";
   for (std::size_t i = 0; i < s.size() && i < 32; ++i) {
@@ -59,8 +55,6 @@ std::string Lower(std::string_view s) {
   for (char& c : out) c = (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
   return out;
 }
-
-bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
 
 std::string_view Trim(std::string_view s) {
   while (!s.empty() && IsSpace(s.front())) s.remove_prefix(1);
@@ -86,6 +80,16 @@ std::optional<long long> ParseInt(std::string_view s) {
   return v;
 }
 
+}  // namespace mesh_detail
+
+namespace {
+
+using namespace mesh_detail;
+
+// ---------------------------------------------------------------------------------------------
+// Reading the file
+// ---------------------------------------------------------------------------------------------
+
 std::string ReadFile(const std::string& path) {
   std::error_code ec;
   // ifstream "opens" a directory on Linux and then fails to read: check first.
@@ -100,40 +104,6 @@ std::string ReadFile(const std::string& path) {
   if (in.bad()) Fail(path, "", "read error");
   return data;
 }
-
-// Whitespace-separated tokens with line numbers (ASCII STL, Cart3D .tri).
-class Tokens {
- public:
-  explicit Tokens(std::string_view text) : text_(text) {}
-
-  // The next token; false at the end of the text.
-  bool Next(std::string_view& token) {
-    while (pos_ < text_.size() && IsSpace(text_[pos_])) {
-      if (text_[pos_] == '\n') ++line_;
-      ++pos_;
-    }
-    if (pos_ >= text_.size()) return false;
-    token_line_ = line_;
-    const std::size_t start = pos_;
-    while (pos_ < text_.size() && !IsSpace(text_[pos_])) ++pos_;
-    token = text_.substr(start, pos_ - start);
-    return true;
-  }
-
-  // The rest of the current line, trimmed (the STL solid name may contain spaces).
-  std::string_view RestOfLine() {
-    const std::size_t start = pos_;
-    while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
-    return Trim(text_.substr(start, pos_ - start));
-  }
-
-  std::size_t token_line() const { return token_line_; }  // line of the last token returned
-  std::size_t line() const { return line_; }              // where reading stands (last line at EOF)
-
- private:
-  std::string_view text_;
-  std::size_t pos_ = 0, line_ = 1, token_line_ = 1;
-};
 
 // ---------------------------------------------------------------------------------------------
 // STL
@@ -677,7 +647,9 @@ MeshFormat FormatFromName(const std::string& name) {
   if (n == "stl") return MeshFormat::kStl;
   if (n == "tri" || n == "cart3d") return MeshFormat::kCart3dTri;
   if (n == "nastran" || n == "bdf" || n == "nas") return MeshFormat::kNastran;
-  throw InputError("format", fmt::format("unknown mesh format '{}' (stl, tri, nastran)", name));
+  if (n == "vtk") return MeshFormat::kVtkLegacy;
+  if (n == "vtp") return MeshFormat::kVtp;
+  throw InputError("format", fmt::format("unknown mesh format '{}' (stl, tri, nastran, vtk, vtp)", name));
 }
 
 MeshFormat FormatFromPath(const std::string& path) {
@@ -685,8 +657,12 @@ MeshFormat FormatFromPath(const std::string& path) {
   if (ext == ".stl") return MeshFormat::kStl;
   if (ext == ".tri") return MeshFormat::kCart3dTri;
   if (ext == ".bdf" || ext == ".nas" || ext == ".dat") return MeshFormat::kNastran;
-  Fail(path, "", fmt::format("cannot tell the mesh format from the extension '{}' (.stl, .tri, .bdf, .nas, .dat); "
-                             "name the format", ext));
+  if (ext == ".vtk") return MeshFormat::kVtkLegacy;
+  if (ext == ".vtp") return MeshFormat::kVtp;
+  Fail(path, "",
+       fmt::format("cannot tell the mesh format from the extension '{}' (.stl, .tri, .bdf, .nas, .dat, "
+                   ".vtk, .vtp); name the format",
+                   ext));
 }
 
 SurfaceMesh ReadMesh(const std::string& path, MeshFormat format, double weld_tolerance_relative) {
@@ -704,6 +680,12 @@ SurfaceMesh ReadMesh(const std::string& path, MeshFormat format, double weld_tol
       break;
     case MeshFormat::kCart3dTri: mesh = TriReader(path, data).Read(); break;
     case MeshFormat::kNastran: mesh = NastranReader(path, data).Read(); break;
+    case MeshFormat::kVtkLegacy:
+      mesh = ReadVtkLegacy(path, data);
+      break;
+    case MeshFormat::kVtp:
+      mesh = ReadVtp(path, data);
+      break;
     case MeshFormat::kAuto: break;  // resolved above
   }
   Finish(path, mesh, weld_tolerance_relative);

@@ -1,5 +1,6 @@
 #include "hypan/engine/perfect_gas.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -21,6 +22,12 @@ double MachFromSpeedOverVmax(double speed_vmax, double gamma) {
 
 double IsentropicPressureRatio(double mach, double gamma) {
   return std::pow(1.0 + 0.5 * (gamma - 1.0) * mach * mach, -gamma / (gamma - 1.0));
+}
+
+double MachFromIsentropicPressureRatio(double p_p0, double gamma) {
+  if (!(p_p0 < 1)) return 0;
+  const double r = std::max(p_p0, 1e-15);  // the vacuum: an unbounded Mach number, shown finite
+  return std::sqrt(2 / (gamma - 1) * (std::pow(r, -(gamma - 1) / gamma) - 1));
 }
 
 double StagnationPressureCoefficient(double mach, double gamma) {

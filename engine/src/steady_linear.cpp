@@ -217,6 +217,7 @@ SteadySurfaceFlow SteadyLinearModel::SolveDirection(const FlowDirection& d, doub
   f.cp_alpha.assign(n, 0.0);
   f.cp_beta.assign(n, 0.0);
   f.perturbation.assign(n, Eigen::Vector3d::Zero());
+  f.source.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     if (Newtonian(i)) {  // the local blunt-face pressure; the free stream as its perturbation
       const Eigen::Vector3d nrm = p.Normal(i);
@@ -240,6 +241,8 @@ SteadySurfaceFlow SteadyLinearModel::SolveDirection(const FlowDirection& d, doub
     f.cp_alpha[i] = dcp.dot(rate(a_alpha));
     f.cp_beta[i] = dcp.dot(rate(a_beta));
     f.perturbation[i] = v;
+    const auto r = static_cast<Eigen::Index>(i);
+    f.source[i] = sigma_[0][r] + a.x() * sigma_[1][r] + a.y() * sigma_[2][r] + a.z() * sigma_[3][r];
     bool vacuum = g.value.vacuum_limited;
     const DiagonalCorrection& c = options_.correction;
     if (!c.empty()) {

@@ -24,8 +24,8 @@ constexpr double kPi = std::numbers::pi;
 // Edge quantities (outward unit normal ν, counter-clockwise triangle, arc length s):
 // a = ν·E, b = ν_ξ^2 - ν_η^2, l = ν_η ξ + ν_ξ η = l1 + b s, g^2 = a^2 - b h^2, and
 // b R^2 = g^2 - l^2, b R0^2 = a^2 - l^2 (expand E = a ν + σ t).
-// method.md §2.4's hH3 = Σ atan2(h a S', R1R2 + h^2 C') was not used; the form here was derived
-// independently and is what the tests verify.
+// (A closed form hH3 = Σ atan2(h a S', R1R2 + h^2 C') found in a research note was not used; the
+// form here was derived independently and is what the tests verify.)
 
 // One end of a DoD interval on an edge: hyperbolic tangential coordinate l and R there.
 struct EdgeEnd {
@@ -61,12 +61,8 @@ double EdgeF1(double b, const EdgeEnd& e1, const EdgeEnd& e2, double length) {
   return e1.R > 0 ? length / e1.R : 0.0;
 }
 
-// atan(h l / (a R)) with the branch in [-π/2, π/2], also at R = 0.
-double EdgeAngle(double h, double a, const EdgeEnd& e) {
-  return std::atan2(h * e.l * (a < 0 ? -1.0 : 1.0), std::abs(a) * e.R);
-}
-
-// EdgeAngle(e2) - EdgeAngle(e1) with at most one atan2 (the kernel's most frequent libm call):
+// The edge angle θ(e) = atan(h l / (a R)) with the branch in [-π/2, π/2], also at R = 0, as
+// θ(e2) - θ(e1) with at most one atan2 (the kernel's most frequent libm call):
 // both angles lie in [-π/2, π/2] (|a| R >= 0), so where both cosines are positive their
 // difference is in (-π, π) and equals the angle of the rotation from one direction to the other.
 // An end on the Mach cone (R = 0, which can make the difference ±π) has the angle ±π/2 (or ±0),

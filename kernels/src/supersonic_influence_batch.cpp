@@ -108,7 +108,7 @@ inline __attribute__((always_inline)) LaneTriangle LocalTriangle(const SourcePan
 // ends strictly inside the cone (R1, R2 > 0): adds ν F1 to (ax, ay) and the edge's hH3 angle
 // term; flags `bad` where the closed forms do not apply. Branch-free: every function is called
 // on every lane and the result selected (a call under an `if` is never vectorised).
-// The formulas are those of supersonic_influence.cpp (EdgeF1, EdgeAngle), with the traversal
+// The formulas are those of supersonic_influence.cpp (EdgeF1, EdgeAngleChange), with the traversal
 // direction folded into s.
 // With moments (the harmonic kernel) it also adds a F1 and a Fm1 (for H1 and H_-1) and ν Fm1
 // (for D), Fm1 = ∫ R ds = ([l R] + g² F1) / (2b), flagging near-sonic edges (|b| below the

@@ -200,6 +200,80 @@ class Cli(unittest.TestCase):
             names = [a.get("Name") for a in piece.find("CellData")]
             self.assertEqual(sum(n.startswith("Cp ") for n in names), 4)
 
+    def test_cp_vtp_panel_fields(self):
+        # Velocity, local Mach number, source strength, panel force and every rule's Cp per case
+        # (docs/steady-linear.md, "Panel fields"), checked against what they must satisfy.
+        body = ('[body]\nkind = "ogive-cylinder"\nnose_length = 3\ndiameter = 1\ncylinder_length = 3\n'
+                'axial_panels = 16\ncircumferential_panels = 12\n[flow]\nmach = 3\nalpha_deg = [0, 4]\n')
+        for model in ["linear", "unified"]:
+            with tempfile.TemporaryDirectory() as d:
+                out = Path(d) / "cp.vtp"
+                p = run("run", self.write_job(body + f'[method]\nmodel = "{model}"\n'), "--json", "--cp", str(out))
+                self.assertEqual(p.returncode, 0, p.stderr)
+                cases = json.loads(p.stdout)["cases"]
+                arrays = {}
+                for a in ET.parse(out).iter("DataArray"):
+                    if a.get("Name"):
+                        width = int(a.get("NumberOfComponents", "1"))
+                        v = [float(x) for x in a.text.split()]
+                        arrays[a.get("Name")] = [v[i:i + width] for i in range(0, len(v), width)]
+                normal, comp = arrays["normal"], [int(c[0]) for c in arrays["component"]]
+                forebody = [i for i, c in enumerate(comp) if c != max(comp)]  # the base is the last component
+                for case in cases:
+                    name = f"M=3 alpha={case['alpha_deg']:g} beta=0"
+                    cp = [c[0] for c in arrays["Cp " + name]]
+                    force = arrays["force " + name]
+                    for axis, key in enumerate(["CA", "CY", "CN"]):  # the forces sum to the loads
+                        self.assertAlmostEqual(sum(force[i][axis] for i in forebody), case[key], places=9)
+                    velocity = arrays["velocity " + name]
+                    for i in forebody:  # exact tangency: the linear velocity lies in the panel
+                        self.assertLess(abs(sum(a * b for a, b in zip(velocity[i], normal[i]))), 1e-9)
+                    mach_local = [c[0] for c in arrays["mach_local " + name]]
+                    self.assertTrue(all(m >= 0 and math.isfinite(m) for m in mach_local))
+                    # Faster than the stream where the pressure is below free stream, slower above.
+                    for i in forebody:
+                        if abs(cp[i]) > 1e-6:
+                            self.assertEqual(mach_local[i] > 3, cp[i] < 0)
+                    self.assertTrue(any(abs(s[0]) > 0 for s in arrays["source " + name]))
+                    rules = {r: [c[0] for c in arrays[f"Cp_{r} {name}"]]
+                             for r in ["linear", "slender-body", "second-order", "isentropic"]}
+                    if model == "linear":  # the default rule is the isentropic one
+                        for i in forebody:
+                            self.assertAlmostEqual(rules["isentropic"][i], cp[i], places=12)
+                    else:  # the corrected Cp is not the linear chain's
+                        self.assertGreater(max(abs(rules["isentropic"][i] - cp[i]) for i in forebody), 1e-3)
+                        for i in forebody:  # the linear rule: -2u, u along the body axis here
+                            self.assertAlmostEqual(rules["linear"][i], -2 * (velocity[i][0] - 1), places=9)
+
+    def test_vtp_files_hypan_writes_read_back_as_the_same_body(self):
+        # mesh -o and run --cp write .vtp; imported, either is the body it came from (vertices to
+        # 17 digits, components by name, the base passive): the same derivatives to round-off.
+        flow = '[flow]\nmach = [2, 6]\nalpha_deg = [2]\n[reference]\narea = 0.785\nlength = 6\n'
+        body = ('[body]\nkind = "ogive-cylinder"\nnose_length = 3\ndiameter = 1\ncylinder_length = 3\n'
+                'axial_panels = 12\ncircumferential_panels = 12\n')
+        with tempfile.TemporaryDirectory() as d:
+            job = Path(d) / "p.toml"
+            job.write_text(body + flow)
+            self.assertEqual(run("mesh", str(job), "-o", str(Path(d) / "m.vtp")).returncode, 0)
+            p = run("run", str(job), "--json", "--cp", str(Path(d) / "cp.vtp"), "--quiet")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            want = [r["CN_alpha"] for r in json.loads(p.stdout)["derivatives"]]
+            for name in ["m.vtp", "cp.vtp"]:
+                imported = Path(d) / f"i-{name}.toml"
+                imported.write_text(f'[body]\nkind = "mesh"\nfile = "{name}"\n' + flow)
+                p = run("run", str(imported), "--json", "--quiet")
+                self.assertEqual(p.returncode, 0, p.stderr)
+                got = [r["CN_alpha"] for r in json.loads(p.stdout)["derivatives"]]
+                for a, b in zip(got, want):
+                    self.assertAlmostEqual(a, b, places=10)
+            bad = Path(d) / "bad.vtp"  # a damaged file: named, with its line
+            bad.write_text((Path(d) / "m.vtp").read_text()[:300])
+            imported.write_text('[body]\nkind = "mesh"\nfile = "bad.vtp"\n' + flow)
+            p = run("run", str(imported))
+            self.assertEqual(p.returncode, 2, p.stderr)
+            self.assertIn("bad.vtp", p.stderr)
+            self.assertIn("line", p.stderr)
+
     def test_wind_axis_derivatives_are_those_of_the_wind_axis_solutions(self):
         head = ('[body]\nkind = "cone"\nhalf_angle_deg = 10\naxial_panels = 12\ncircumferential_panels = 16\n'
                 'symmetry = "half"\n[flow]\nmach = 2\nalpha_deg = [1]\n[method]\nmodel = "linear"\n')

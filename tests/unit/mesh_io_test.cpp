@@ -1,6 +1,6 @@
-// Surface-mesh import/export: STL round trips of a parametric body, .tri and Nastran readers on
-// hand-written files, error messages naming file and line/record, and randomized corruption
-// (the readers return a valid mesh or throw InputError, nothing else).
+// Surface-mesh import/export: STL round trips of a parametric body, .tri, Nastran and VTK (.vtk,
+// .vtp) readers on hand-written files, a .vtp round trip through hypan's writer, error messages naming file and
+// line/record, and randomized corruption (the readers return a valid mesh or throw InputError, nothing else).
 #include "hypan/engine/mesh_io.h"
 
 #include <cctype>
@@ -19,6 +19,7 @@
 
 #include <gtest/gtest.h>
 
+#include "hypan/batch/mesh_output.h"
 #include "hypan/engine/bodies.h"
 #include "hypan/engine/errors.h"
 #include "support/test_bodies.h"
@@ -406,6 +407,322 @@ TEST_F(MeshIo, NastranErrorsNameLine) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// VTK legacy (.vtk) and XML PolyData (.vtp)
+// ---------------------------------------------------------------------------------------------
+
+// A unit cube (outward): the bottom face as one quad (0 3 2 1), the other faces as quads, except
+// the top as two triangles; components 7 (quads) and 3 (top).
+const char* kVtkCubePoints =
+    "POINTS 8 double\n"
+    "0 0 0  1 0 0  1 1 0\n"
+    "0 1 0\n"
+    "0 0 1 1 0 1 1 1 1 0 1 1\n";
+const char* kVtkCubeClassic =
+    "POLYGONS 7 33\n"
+    "4 0 3 2 1\n"
+    "4 0 1 5 4\n"
+    "4 3 7 6 2\n"
+    "4 0 4 7 3\n"
+    "4 1 2 6 5\n"
+    "3 4 5 6\n"
+    "3 4 6 7\n";
+const char* kVtkCubeComponents =
+    "CELL_DATA 7\n"
+    "NORMALS n float\n"
+    "0 0 -1 0 -1 0 0 1 0 -1 0 0 1 0 0 0 0 1 0 0 1\n"
+    "SCALARS component int 1\n"
+    "LOOKUP_TABLE default\n"
+    "7 7 7 7 7 3 3\n";
+
+std::string VtkHeader(const char* version = "3.0") {
+  return std::string("# vtk DataFile Version ") + version + "\nhypan test cube\nASCII\n";
+}
+
+void ExpectVtkCube(const SurfaceMesh& m, const std::vector<std::string>& names) {
+  ASSERT_EQ(m.vertices.size(), 8u);
+  ASSERT_EQ(m.triangles.size(), 12u);
+  EXPECT_EQ(m.component_names, names);
+  const auto at = [&](int t, int k) { return m.vertices[m.triangles[t][k]]; };
+  // Quad (0 3 2 1) split along its 0-2 diagonal: (0 3 2) and (0 2 1), as Nastran's CQUAD4.
+  EXPECT_EQ(at(0, 0), Eigen::Vector3d(0, 0, 0));
+  EXPECT_EQ(at(0, 1), Eigen::Vector3d(0, 1, 0));
+  EXPECT_EQ(at(0, 2), Eigen::Vector3d(1, 1, 0));
+  EXPECT_EQ(at(1, 0), Eigen::Vector3d(0, 0, 0));
+  EXPECT_EQ(at(1, 1), Eigen::Vector3d(1, 1, 0));
+  EXPECT_EQ(at(1, 2), Eigen::Vector3d(1, 0, 0));
+  EXPECT_EQ(at(11, 2), Eigen::Vector3d(0, 1, 1));
+  if (names.size() == 2) {
+    EXPECT_EQ(m.component, (std::vector<int>{0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1}));
+  }
+  const MeshProperties p = ComputeMeshProperties(m);
+  EXPECT_EQ(p.open_edges, 0u);
+  EXPECT_EQ(p.nonmanifold_edges, 0u);
+  EXPECT_NEAR(p.volume, 1.0, 1e-14);
+  EXPECT_NEAR(p.wetted_area, 6.0, 1e-14);
+}
+
+// The same cube in VTK 5.1's OFFSETS / CONNECTIVITY layout.
+std::string VtkCube51() {
+  return VtkHeader("5.1") + "DATASET POLYDATA\n" + kVtkCubePoints +
+         "POLYGONS 8 26\n"
+         "OFFSETS vtktypeint64\n"
+         "0 4 8 12 16 20 23 26\n"
+         "CONNECTIVITY vtktypeint64\n"
+         "0 3 2 1 0 1 5 4 3 7 6 2\n"
+         "0 4 7 3 1 2 6 5 4 5 6 4 6 7\n";
+}
+
+std::string VtkCubeGrid() {
+  return VtkHeader() + "DATASET UNSTRUCTURED_GRID\n" + kVtkCubePoints +
+         "CELLS 9 38\n"
+         "1 0\n"
+         "4 0 3 2 1\n"
+         "4 0 1 5 4\n"
+         "4 3 7 6 2\n"
+         "4 0 4 7 3\n"
+         "4 1 2 6 5\n"
+         "3 4 5 6\n"
+         "2 0 6\n"
+         "3 4 6 7\n"
+         "CELL_TYPES 9\n"
+         "1 9 9 9 9 9 5 3 5\n"
+         "CELL_DATA 9\n"
+         "SCALARS component int\n"
+         "LOOKUP_TABLE default\n"
+         "0 7 7 7 7 7 3 0 3\n"
+         "POINT_DATA 8\n"
+         "SCALARS temperature float 1\n"
+         "LOOKUP_TABLE default\n"
+         "1 2 3 4 5 6 7 8\n";
+}
+
+TEST_F(MeshIo, VtkLegacyPolydataClassicAndOffsetsLayoutsAgree) {
+  const std::string classic = VtkHeader() + "DATASET POLYDATA\n" + kVtkCubePoints + kVtkCubeClassic;
+  const SurfaceMesh a = ReadMesh(Write("classic.vtk", classic));
+  ExpectVtkCube(a, {"vtk"});
+  const SurfaceMesh b = ReadMesh(Write("v51.VTK", VtkCube51()));
+  ExpectVtkCube(b, {"vtk"});
+  EXPECT_EQ(a.vertices, b.vertices);
+  EXPECT_EQ(a.triangles, b.triangles);
+  EXPECT_EQ(a.component, b.component);
+}
+
+TEST_F(MeshIo, VtkLegacyComponentScalarsAndSkippedSections) {
+  // FIELD data before the points, VERTICES / LINES cells (numbered before the polygons in the
+  // cell data), other attributes around the component array, an unknown trailing section.
+  std::string vectors;
+  for (int i = 0; i < 27; ++i) vectors += "0 ";
+  const std::string full = VtkHeader() + "DATASET POLYDATA\nFIELD FieldData 1\nTIME 1 1 double\n0.5\n" +
+                           kVtkCubePoints + "VERTICES 1 2\n1 0\nLINES 1 3\n2 0 6\n" + kVtkCubeClassic +
+                           "CELL_DATA 9\n"
+                           "SCALARS area float 1\nLOOKUP_TABLE default\n0 0 1 1 1 1 1 0.5 0.5\n"
+                           "SCALARS component int 1\nLOOKUP_TABLE default\n"
+                           "0 0 7 7 7 7 7 3 3\n"
+                           "VECTORS v double\n" +
+                           vectors + "\nPOINT_DATA 8\nSOMETHING_NEW 3\n";
+  ExpectVtkCube(ReadMesh(Write("comp.vtk", full)), {"comp7", "comp3"});
+  ExpectVtkCube(
+      ReadMesh(Write("comp51.vtk", VtkCube51() + "CELL_DATA 7\nSCALARS component int 1\nLOOKUP_TABLE default\n"
+                                                 "7 7 7 7 7 3 3\n")),
+      {"comp7", "comp3"});
+  ExpectVtkCube(ReadMesh(Write("normals.vtk", VtkHeader() + "DATASET POLYDATA\n" + kVtkCubePoints + kVtkCubeClassic +
+                                                  kVtkCubeComponents)),
+                {"comp7", "comp3"});
+}
+
+TEST_F(MeshIo, VtkLegacyUnstructuredGridTrianglesAndQuads) {
+  ExpectVtkCube(ReadMesh(Write("grid.vtk", VtkCubeGrid())), {"comp7", "comp3"});
+  // The 5.1 layout of the same cells.
+  std::string text = VtkCubeGrid();
+  const std::size_t from = text.find("CELLS"), to = text.find("CELL_TYPES");
+  text.replace(from, to - from,
+               "CELLS 10 29\nOFFSETS vtktypeint64\n0 1 5 9 13 17 21 24 26 29\n"
+               "CONNECTIVITY vtktypeint64\n0 0 3 2 1 0 1 5 4 3 7 6 2 0 4 7 3 1 2 6 5 4 5 6 0 6 4 6 7\n");
+  ExpectVtkCube(ReadMesh(Write("grid51.vtk", text), MeshFormat::kVtkLegacy), {"comp7", "comp3"});
+}
+
+SurfaceMesh TwoComponentMesh() {
+  // A tetrahedron-like closed body: "wing" (3 triangles, not all first) and "base" (1), vertices
+  // in the order the triangles first use them (what welding keeps).
+  SurfaceMesh m;
+  m.AddVertex({0.1, 0.2, 0.3});
+  m.AddVertex({1.0 / 3.0, 0, 0});
+  m.AddVertex({0, 2.0 / 7.0, 0});
+  m.AddVertex({0, 0, 1e-3 + 1e-17});
+  const int base = m.ComponentId("base");
+  const int wing = m.ComponentId("wing");
+  m.AddTriangle(0, 1, 2, wing);
+  m.AddTriangle(0, 3, 1, base);
+  m.AddTriangle(0, 2, 3, wing);
+  m.AddTriangle(1, 3, 2, wing);
+  return m;
+}
+
+TEST_F(MeshIo, VtpRoundTripThroughWriteVtp) {
+  const SurfaceMesh m = TwoComponentMesh();
+  const std::string path = Path("mesh.vtp");
+  const std::vector<double> cp = {0.1, 0.2, 0.3, 0.4};
+  hypan::batch::WriteVtp(m, path, {{"Cp M=2", &cp}});
+  const SurfaceMesh r = ReadMesh(path);
+  EXPECT_EQ(r.vertices, m.vertices);  // %.17g: exact
+  EXPECT_EQ(r.triangles, m.triangles);
+  EXPECT_EQ(r.component, m.component);
+  EXPECT_EQ(r.component_names, m.component_names);
+  EXPECT_FALSE(r.mirror_y);
+  // A parametric body with several components, too.
+  const SurfaceMesh body = OgiveCylinder();
+  hypan::batch::WriteVtp(body, path);
+  const SurfaceMesh rb = ReadMesh(path, MeshFormat::kVtp);
+  EXPECT_EQ(rb.component_names, body.component_names);
+  ASSERT_EQ(rb.triangles.size(), body.triangles.size());
+  for (std::size_t t = 0; t < body.triangles.size(); ++t) {
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(rb.vertices[rb.triangles[t][k]], body.vertices[body.triangles[t][k]]);
+    ASSERT_EQ(rb.component[t], body.component[t]);
+  }
+}
+
+// Hand-written .vtp: a quad and a triangle, two Pieces, no component names comment.
+const char* kVtpTwoPieces = R"(<?xml version="1.0"?>
+<VTKFile type="PolyData" version="0.1" byte_order="LittleEndian">
+  <PolyData>
+    <Piece NumberOfPoints="4" NumberOfPolys="1">
+      <Points>
+        <DataArray type="Float32" NumberOfComponents="3" format="ascii">
+          <InformationKey name="L2_NORM_RANGE" location="vtkDataArray" length="2">
+            <Value index="0">99</Value>
+          </InformationKey>
+          0 0 0 1 0 0 1 1 0 0 1 0
+        </DataArray>
+      </Points>
+      <Polys>
+        <DataArray type="Int32" Name="connectivity" format="ascii">0 1 2 3</DataArray>
+        <DataArray type="Int32" Name="offsets" format="ascii">4</DataArray>
+      </Polys>
+      <CellData><DataArray type="Int32" Name="component" format="ascii">5</DataArray></CellData>
+    </Piece>
+    <Piece NumberOfPoints="3" NumberOfPolys="1" NumberOfVerts="1">
+      <Points><DataArray type="Float64" NumberOfComponents="3" format="ascii">0 0 1 1 0 1 0 1 1</DataArray></Points>
+      <Verts>
+        <DataArray type="Int32" Name="connectivity" format="ascii">0</DataArray>
+        <DataArray type="Int32" Name="offsets" format="ascii">1</DataArray>
+      </Verts>
+      <Polys>
+        <DataArray type="Int64" Name="offsets" format="ascii">3</DataArray>
+        <DataArray type="Int64" Name="connectivity" format="ascii">0 1 2</DataArray>
+      </Polys>
+      <CellData><DataArray type="Int32" Name="component" format="ascii">9 2</DataArray></CellData>
+    </Piece>
+  </PolyData>
+</VTKFile>
+)";
+
+TEST_F(MeshIo, VtpPiecesQuadsAndComponentIds) {
+  const SurfaceMesh m = ReadMesh(Write("pieces.vtp", kVtpTwoPieces), MeshFormat::kAuto, 0.0);
+  ASSERT_EQ(m.vertices.size(), 7u);
+  ASSERT_EQ(m.triangles.size(), 3u);
+  EXPECT_EQ(m.triangles[0], (std::array<int, 3>{0, 1, 2}));
+  EXPECT_EQ(m.triangles[1], (std::array<int, 3>{0, 2, 3}));
+  EXPECT_EQ(m.vertices[m.triangles[2][1]], Eigen::Vector3d(1, 0, 1));
+  EXPECT_EQ(m.component_names, (std::vector<std::string>{"comp5", "comp2"}));
+  EXPECT_EQ(m.component, (std::vector<int>{0, 0, 1}));
+  // Without the component arrays: one component "vtp".
+  std::string text = kVtpTwoPieces;
+  for (std::size_t at; (at = text.find("<CellData>")) != std::string::npos;) {
+    text.erase(at, text.find("</CellData>") + 11 - at);
+  }
+  EXPECT_EQ(ReadMesh(Write("plain.vtp", text)).component_names, std::vector<std::string>{"vtp"});
+}
+
+TEST_F(MeshIo, VtkFormatNamesAndExtensions) {
+  EXPECT_EQ(FormatFromName("VTK"), MeshFormat::kVtkLegacy);
+  EXPECT_EQ(FormatFromName("vtp"), MeshFormat::kVtp);
+  EXPECT_EQ(FormatFromPath("a/b.vtk"), MeshFormat::kVtkLegacy);
+  EXPECT_EQ(FormatFromPath("b.VtP"), MeshFormat::kVtp);
+  EXPECT_ERROR_NAMES(Write("mesh.vtu", "<VTKFile/>"), ".vtu");
+}
+
+// Errors name the file and the line.
+TEST_F(MeshIo, VtkLegacyErrorsNameLine) {
+  const std::string head = VtkHeader() + "DATASET POLYDATA\n";  // lines 1-4; POINTS on 5
+  const std::string classic = head + kVtkCubePoints + kVtkCubeClassic;
+  auto with = [&](const std::string& name, std::string text, const std::string& from, const std::string& to) {
+    text.replace(text.find(from), from.size(), to);
+    return Write(name, text);
+  };
+  EXPECT_ERROR_NAMES(Write("cut.vtk", head + "POINTS 8 float\n0 0 0 1 0 0\n1 1"),
+                     "line 7: file ends while reading point 2");
+  EXPECT_ERROR_NAMES(with("nan.vtk", classic, "0 1 0\n", "0 nan 0\n"), "line 7: point 3: 'nan' is not a finite number");
+  EXPECT_ERROR_NAMES(with("word.vtk", classic, "0 1 0\n", "0 1 x\n"), "line 7");
+  EXPECT_ERROR_NAMES(with("range.vtk", classic, "4 0 1 5 4", "4 0 1 5 8"),
+                     "line 11: cell 1: point index 8 out of range 0..7");
+  EXPECT_ERROR_NAMES(with("neg.vtk", classic, "4 0 1 5 4", "4 0 1 -5 4"), "line 11");
+  EXPECT_ERROR_NAMES(with("five.vtk", classic, "POLYGONS 7 33\n4 0 3 2 1", "POLYGONS 7 34\n5 0 3 2 1 6"),
+                     "line 10: cell 0 is a polygon of 5 points");
+  EXPECT_ERROR_NAMES(with("size.vtk", classic, "POLYGONS 7 33", "POLYGONS 7 34"), "declares size 34");
+  EXPECT_ERROR_NAMES(with("count.vtk", classic, "POLYGONS 7 33", "POLYGONS 8 33"), "line 17");
+  EXPECT_ERROR_NAMES(with("binary.vtk", classic, "ASCII", "BINARY"),
+                     "line 3: legacy binary VTK is not read: save as ASCII or .vtp");
+  EXPECT_ERROR_NAMES(with("magic.vtk", classic, "# vtk", "# vtq"), "line 1");
+  EXPECT_ERROR_NAMES(with("grid.vtk", classic, "POLYDATA", "STRUCTURED_GRID"), "line 4: DATASET 'STRUCTURED_GRID'");
+  EXPECT_ERROR_NAMES(with("strips.vtk", classic, "POLYGONS 7 33", "TRIANGLE_STRIPS 1 4\n3 0 1 2\nPOLYGONS 7 33"),
+                     "line 9: TRIANGLE_STRIPS");
+  EXPECT_ERROR_NAMES(Write("huge.vtk", head + "POINTS 400000000 float\n0 0 0\n"), "line 5");
+  EXPECT_ERROR_NAMES(Write("nopolys.vtk", head + kVtkCubePoints), "no POLYGONS");
+  EXPECT_ERROR_NAMES(
+      Write("comps.vtk", classic + "CELL_DATA 7\nSCALARS component int 1\nLOOKUP_TABLE default\n7 7 7\n"),
+      "line 21: file ends where component id 3 of 7");
+  // The 5.1 layout and the unstructured grid.
+  EXPECT_ERROR_NAMES(with("offsets.vtk", VtkCube51(), "0 4 8 12 16 20 23 26", "0 4 8 12 16 20 26 23"),
+                     "line 11: POLYGONS offset 7 = 23 is out of order");
+  EXPECT_ERROR_NAMES(with("conn.vtk", VtkCube51(), "1 2 6 5 4 5 6", "1 2 6 5 4 9 6"),
+                     "line 14: cell 5: point index 9 out of range");
+  const std::string grid = VtkCubeGrid();  // CELLS on line 9, CELL_TYPES values on line 20
+  EXPECT_ERROR_NAMES(with("tetra.vtk", grid, "1 9 9 9 9 9 5 3 5", "1 9 9 10 9 9 5 3 5"),
+                     "line 20: cell 3 has VTK cell type 10 (tetrahedron)");
+  EXPECT_ERROR_NAMES(with("type.vtk", grid, "1 9 9 9 9 9 5 3 5", "1 9 9 9 9 9 9 3 5"),
+                     "line 16: cell 6 of type 9 has 3 points");
+  EXPECT_ERROR_NAMES(with("types.vtk", grid, "CELL_TYPES 9\n1 9 9 9 9 9 5 3 5", "CELL_TYPES 8\n1 9 9 9 9 9 5 3"),
+                     "CELL_TYPES has 8 entries for 9 cells");
+  EXPECT_ERROR_NAMES(with("celldata.vtk", grid, "CELL_DATA 9", "CELL_DATA 8"), "CELL_DATA has 8 values for 9 cells");
+}
+
+TEST_F(MeshIo, VtpErrorsNameLine) {
+  const std::string path = Path("ok.vtp");
+  hypan::batch::WriteVtp(TwoComponentMesh(), path);
+  const std::string good = Slurp(path);
+  // WriteVtp's layout: Points DataArray on line 6 (values 7-10), connectivity values 15-18,
+  // offsets 21-24, component ids 41-44.
+  auto with = [&](const std::string& name, const std::string& from, const std::string& to) {
+    std::string text = good;
+    text.replace(text.find(from), from.size(), to);
+    return Write(name, text);
+  };
+  EXPECT_ERROR_NAMES(with("appended.vtp", "format=\"ascii\">\n0.1", "format=\"appended\" offset=\"0\">\n0.1"),
+                     "line 6: DataArray format 'appended': only ASCII DataArrays are read");
+  EXPECT_ERROR_NAMES(with("binary.vtp", "format=\"ascii\">\n0.1", "format=\"binary\">\n0.1"),
+                     "only ASCII DataArrays are read: save the file with data mode ASCII");
+  EXPECT_ERROR_NAMES(with("zlib.vtp", "byte_order", "compressor=\"vtkZLibDataCompressor\" byte_order"),
+                     "line 2: compressed file");
+  EXPECT_ERROR_NAMES(
+      with("appdata.vtp", "</VTKFile>", "<AppendedData encoding=\"raw\">_\x01\x02</AppendedData></VTKFile>"),
+      "AppendedData: only ASCII");
+  EXPECT_ERROR_NAMES(with("broken.vtp", "</Points>", "</Pointz>"), "line 12: XML error: mismatched tag");
+  EXPECT_ERROR_NAMES(Write("cut.vtp", good.substr(0, good.find("<Polys>"))), "XML error");
+  EXPECT_ERROR_NAMES(with("nan.vtp", "0.10000000000000001 0.20000000000000001", "0.10000000000000001 nan"),
+                     "line 7: Points: 'nan' is not a finite number");
+  EXPECT_ERROR_NAMES(with("range.vtp", "0 3 1\n", "0 3 4\n"), "line 16: connectivity: point index 4 out of range 0..3");
+  EXPECT_ERROR_NAMES(with("five.vtp", "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n3\n6\n9\n12\n",
+                          "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n3\n3\n9\n12\n"),
+                     "line 22: polygon 1 has 0 points");
+  EXPECT_ERROR_NAMES(with("short.vtp", "NumberOfPoints=\"4\"", "NumberOfPoints=\"5\""),
+                     "line 6: the Points DataArray has 12 values, the Piece needs 15");
+  EXPECT_ERROR_NAMES(with("ugrid.vtp", "type=\"PolyData\"", "type=\"UnstructuredGrid\""), "line 2: VTKFile type");
+  EXPECT_ERROR_NAMES(
+      with("comps.vtp", "Name=\"component\" format=\"ascii\">\n1\n0\n", "Name=\"component\" format=\"ascii\">\n0\n"),
+      "component DataArray has 3 values, the Piece needs 4");
+}
+
+// ---------------------------------------------------------------------------------------------
 // Randomized corruption
 // ---------------------------------------------------------------------------------------------
 
@@ -479,8 +796,9 @@ TEST_F(MeshIo, RandomCorruptionGivesValidMeshOrInputError) {
   std::string tri_no_comp = kTetraTri;
   tri_no_comp.resize(tri_no_comp.find("1\n1\n2\n2\n"));
   const std::vector<std::pair<std::string, std::string>> valid = {
-      {"a.stl", Slurp(Path("a.stl"))},     {"b.stl", Slurp(Path("b.stl"))}, {"c.tri", kTetraTri},
-      {"d.tri", tri_no_comp},              {"e.bdf", CubeDeck(Small)},      {"f.nas", CubeDeck(Free)}};
+      {"a.stl", Slurp(Path("a.stl"))}, {"b.stl", Slurp(Path("b.stl"))}, {"c.tri", kTetraTri},
+      {"d.tri", tri_no_comp},          {"e.bdf", CubeDeck(Small)},      {"f.nas", CubeDeck(Free)},
+      {"g.vtk", VtkCubeGrid()},        {"h.vtk", VtkCube51()},          {"i.vtp", kVtpTwoPieces}};
   std::mt19937 rng(20240607);
   int read_ok = 0, rejected = 0;
   for (const auto& [name, content] : valid) {

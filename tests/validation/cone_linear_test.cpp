@@ -60,7 +60,7 @@ TEST(LinearCone, ClassicalLimits) {
   }
   // beta t -> 1 (cone on the Mach cone): CN_alpha -> 1. acosh(1/(beta t)) and sqrt(1 - (beta t)^2)
   // vanish alike, so the zero-incidence Cp stays finite: 2t^2 - t^2 = t^2 = 1/beta^2 with the
-  // slender-body rule (method.md section 6.5 says it grows without bound; it does not).
+  // slender-body rule (a research note expected it to grow without bound; it does not).
   const double s = std::atan(1.0 / beta) - 1e-9;
   const LinearCone edge = SolveLinearCone(2.0, s, 0.0);
   EXPECT_NEAR(edge.statics.cn_alpha, 1.0, 1e-3);

@@ -15,10 +15,12 @@ std::string MeshSummaryTable(const engine::SurfaceMesh& mesh, const engine::Mesh
 
 // Points, triangles and per-panel normal, area and component id; written to a temporary file
 // and renamed, so a reader never sees a partial file. Throws std::runtime_error naming the path.
-// `cell_arrays` adds named per-panel scalars (e.g. the Cp of each case).
+// `cell_arrays` adds named per-panel arrays (e.g. the Cp of each case): `components` values per
+// panel (1: a scalar, 3: a vector).
 struct CellArray {
   std::string name;
   const std::vector<double>* values;
+  int components = 1;
 };
 void WriteVtp(const engine::SurfaceMesh& mesh, const std::string& path, const std::vector<CellArray>& cell_arrays = {});
 

@@ -12,6 +12,9 @@ double MachFromSpeedOverVmax(double speed_vmax, double gamma);
 
 // Isentropic static-to-total pressure ratio p/p0 at a Mach number.
 double IsentropicPressureRatio(double mach, double gamma);
+// Its inverse: the Mach number of isentropic flow at p/p0 (0 for p/p0 >= 1; p/p0 <= 0 is taken
+// as 1e-15, the largest Mach number returned: about 310 for γ = 1.4).
+double MachFromIsentropicPressureRatio(double p_p0, double gamma);
 
 // Stagnation (pitot) pressure coefficient behind a normal shock, (p02/p∞ - 1)/(γM²/2), by the
 // Rayleigh pitot formula: 1.8394 at M = 20, 1.8387 as M -> inf for γ = 1.4 (M > 1).

@@ -78,6 +78,7 @@ struct SteadySurfaceFlow {
   double alpha = 0, beta = 0;  // [rad]
   std::vector<double> cp, cp_alpha, cp_beta;   // per panel; d/d(alpha), d/d(beta) per radian
   std::vector<Eigen::Vector3d> perturbation;  // (u, v, w) per panel: total velocity / U - x̂
+  std::vector<double> source;                 // source density σ/U per panel (0 off the active panels)
   std::size_t vacuum_panels = 0;              // panels where the rule hit the vacuum limit
 };
 

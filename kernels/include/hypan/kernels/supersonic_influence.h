@@ -55,7 +55,7 @@ struct LocalTriangleIntegrals {
   std::array<double, 3> Fm1{};  // ∫ R ds over the DoD part of edge i
   double Hm1 = 0;               // ∫∫_{DoD} R dξ dη = (Σ a_i Fm1_i - h^2 H1) / 3
 };
-// Satisfies H1 = Σ a_i F1_i + h·hH3 by construction (method.md §2.4 with k = 1).
+// Satisfies the identity H1 = Σ a_i F1_i + h·hH3 of the panel integrals by construction.
 // In-plane derivatives: translating the triangle by δ along a unit in-plane direction e (P and
 // its cone fixed) changes H1 by δ Σ_i (ν_i·e) F1_i — the cone is fixed, so only the edges move,
 // and 1/R is integrable along them.
