@@ -31,6 +31,7 @@ add_library(hypan_engine STATIC
   src/shock_expansion.cpp
   src/unified_model.cpp
   src/method_defaults.cpp
+  src/panel_analysis.cpp
 )
 add_library(hypan::engine ALIAS hypan_engine)
 target_include_directories(hypan_engine PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

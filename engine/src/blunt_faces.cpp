@@ -18,6 +18,18 @@ BluntFaceModel BluntFaceModelOf(const std::string& name) {
                    fmt::format("unknown blunt_faces '{}' (modified-newtonian, newtonian, none)", name));
 }
 
+std::string BluntFaceModelName(BluntFaceModel model) {
+  switch (model) {
+    case BluntFaceModel::kModifiedNewtonian:
+      return "modified-newtonian";
+    case BluntFaceModel::kNewtonian:
+      return "newtonian";
+    case BluntFaceModel::kNone:
+      break;
+  }
+  return "none";
+}
+
 std::vector<char> BluntFacePanels(const Panels& p, std::span<const char> active, double mach, double gamma,
                                   BluntFaceModel model) {
   std::vector<char> out(p.count, 0);

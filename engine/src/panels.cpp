@@ -63,6 +63,12 @@ Panels MakePanels(const SurfaceMesh& mesh) {
   return p;
 }
 
+int Panels::ComponentIndex(const std::string& name) const {
+  for (std::size_t c = 0; c < component_names.size(); ++c)
+    if (component_names[c] == name) return static_cast<int>(c);
+  return -1;
+}
+
 Panels RotatedPanels(const Panels& panels, const Eigen::Matrix3d& rows) {
   Panels p = panels;
   for (auto* field : {&p.v0, &p.v1, &p.v2, &p.centroid, &p.normal, &p.tangent1, &p.tangent2})

@@ -79,6 +79,40 @@ class PythonModule(unittest.TestCase):
         fz = -2 * np.sum(r.cp[i] * r.panels["area"] * r.panels["normal"][:, 2])
         self.assertAlmostEqual(fz / r.reference["area"], r.cases.CN[i], places=10)
 
+    def test_analysis_points_give_the_commands_numbers(self):
+        # One steady model per Mach number kept for many solves: the same numbers as `hypan run`.
+        ref = command_json("run", self._write(SMALL))
+        a = hypan.analysis(SMALL)
+        n = len(a.panels["area"])
+        self.assertEqual(a.reference["area"], ref["reference"]["area"])
+        for mach in (2, 6):
+            p = a.at(mach)
+            rows = [d for d in ref["derivatives"] if d["mach"] == mach]
+            self.assertAlmostEqual(p.CN_alpha, rows[0]["CN_alpha"], places=12)
+            self.assertAlmostEqual(p.xcp, rows[0]["xcp"], places=12)
+            self.assertIn("steady_euler", [c[0] for c in p.choices])
+            dyn = p.harmonic(0.1)
+            self.assertAlmostEqual(dyn["Cmq_plus_Cmalphadot"], [d for d in rows if d["k"] == 0.1][0]["Cmq_plus_Cmalphadot"],
+                                   places=12)
+            s = p.solve(3.0, fields=True)
+            case = [c for c in ref["cases"] if c["mach"] == mach and c["alpha_deg"] == 3 and c["k"] == 0][0]
+            for key in ("CN", "CA", "Cm", "CL", "CD"):
+                self.assertAlmostEqual(s[key], case[key], places=12, msg=key)  # to round-off
+            self.assertEqual(s["cp"].shape, (n,))
+            self.assertEqual(s["velocity"].shape, (n, 3))
+            forebody = [i for i, c in enumerate(a.panels["component"]) if c != "base"]
+            self.assertAlmostEqual(2 * s["force"][forebody, 2].sum(), case["CN"], places=10)  # half body: twice
+        with self.assertRaises(ValueError):
+            a.at(0.8)
+        with self.assertRaises(ValueError):
+            a.at(2).solve(3.0, beta_deg=1.0)  # a half body needs beta = 0
+
+    def _write(self, text):
+        f = tempfile.NamedTemporaryFile("w", suffix=".toml", delete=False)
+        f.write(text)
+        f.close()
+        return f.name
+
     def test_bad_jobs_raise_value_error_with_the_line(self):
         with self.assertRaises(ValueError) as e:
             hypan.run(SMALL.replace("axial_panels = 16", "axial_panels = true"))

@@ -7,6 +7,7 @@
     r.cases, r.derivatives                # pandas DataFrames with the JSON's columns
     r.motions, r.gaf                      # harmonic jobs: one row per case and motion / mode pair
     r = hypan.run(text, panels=True)      # r.panels (centroid, normal, area, component), r.cp
+    p = hypan.analysis(text).at(3.0)      # one steady model kept: p.CN_alpha, p.solve(2.0)["cp"]
 
 Bad input raises ValueError with the command's message (file, line and key). Failed cases are rows
 with status "failed", their message, and None/NaN for every number, as in the JSON.
@@ -76,8 +77,8 @@ def _gaf(cases):
     return pd.DataFrame(rows)
 
 
-def run(job, panels=False):
-    """Runs a job (a path to a .toml file, or its text) like `hypan run --json`."""
+def _job_text(job):
+    """(text, source) of a job given as a path to a .toml file or as its text."""
     text, source = job, "<text>"
     if isinstance(job, os.PathLike) or (isinstance(job, str) and "\n" not in job and job.endswith(".toml")):
         source = os.fspath(job)
@@ -85,6 +86,23 @@ def run(job, panels=False):
             raise ValueError(f"{source}: job file not found")
         with open(source, encoding="utf-8") as f:
             text = f.read()
+    return text, source
+
+
+def analysis(job):
+    """The engine's analysis of a job's body (its [body], [reference], [method] and [motion];
+    [flow] only for γ): a = hypan.analysis(job); p = a.at(mach) assembles and factors the steady
+    model once; p.CN_alpha, p.Cm_alpha, p.xcp, p.choices; p.solve(alpha_deg, beta_deg=0,
+    fields=False) gives the loads and numpy panel arrays (cp; with fields velocity, force,
+    mach_local, source, cp_<rule>); p.harmonic(k) the pitch-and-plunge derivatives (per q L/V).
+    a.panels and a.reference as run(..., panels=True) and the JSON's reference. The GIL is
+    released while it computes."""
+    return _hypan.Analysis(*_job_text(job))
+
+
+def run(job, panels=False):
+    """Runs a job (a path to a .toml file, or its text) like `hypan run --json`."""
+    text, source = _job_text(job)
     out = _hypan.run_job(text, source, bool(panels))
     j = json.loads(out["json"])
     flat = [{k: v for k, v in c.items() if k not in ("motions", "gaf")} for c in j["cases"]]

@@ -20,6 +20,8 @@ enum class BluntFaceModel {
 
 // "modified-newtonian", "newtonian", "none"; throws InputError("blunt_faces") otherwise.
 BluntFaceModel BluntFaceModelOf(const std::string& name);
+// Its name, as BluntFaceModelOf reads it.
+std::string BluntFaceModelName(BluntFaceModel model);
 
 // 1 for the active panels whose forward-facing slope asin(-n_x) exceeds the detachment
 // half-angle of a cone at `mach` (gamma); none for kNone.

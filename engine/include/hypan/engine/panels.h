@@ -31,6 +31,7 @@ struct Panels {
   Eigen::Vector3d Vertex(std::size_t panel, int k) const;
   Eigen::Vector3d Centroid(std::size_t panel) const;
   Eigen::Vector3d Normal(std::size_t panel) const;
+  int ComponentIndex(const std::string& name) const;  // -1: no such component
 };
 
 // Degenerate (zero-area) triangles are rejected with InputError naming the triangle. A half-body

@@ -1,0 +1,195 @@
+#pragma once
+// The analysis of one paneled body, the one home of the panel pipeline: a PanelAnalysis holds the
+// body, its load reference, a typed specification and the motions; At(mach) assembles and factors
+// the steady model there (a MachPoint, which solves any number of (α, β) cases and gives the
+// static derivatives); a MachPoint's Harmonic(k) assembles the harmonic model with every motion
+// (dynamic derivatives, per-case motion loads and generalized forces). The batch layer turns jobs
+// into specifications and these results into rows; the Python module, tests and benchmarks call
+// the same API. Conventions: docs/conventions.md; methods: docs/steady-linear.md,
+// docs/unsteady-linear.md, docs/unified-model.md, docs/blunt-bodies.md.
+#include <complex>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "hypan/engine/blunt_faces.h"
+#include "hypan/engine/loads.h"
+#include "hypan/engine/method_defaults.h"
+#include "hypan/engine/motion.h"
+#include "hypan/engine/panels.h"
+#include "hypan/engine/steady_linear.h"
+#include "hypan/engine/surface_fields.h"
+#include "hypan/engine/unified_model.h"
+#include "hypan/engine/unsteady_linear.h"
+#include "hypan/engine/unsteady_loads.h"
+
+namespace hypan::engine {
+
+enum class PanelModelKind { kLinear, kUnified };
+
+// Everything that decides how a body is analysed, resolved from strings by the caller.
+struct AnalysisSpec {
+  PanelModelKind model = PanelModelKind::kUnified;
+  // Pressure rule, boundary condition, γ, planar quads, memory limit (the blunt faces and the
+  // unified correction are set per Mach number).
+  SteadyLinearOptions steady;
+  UnsteadyLinearOptions unsteady;  // the harmonic kernel's tolerance and depth
+  bool harmonic = false;           // harmonic cases will be asked for: the unified model's rate term too
+  UnifiedOptions unified;
+  // "auto": the steady Euler form from the similarity parameter, the influence Mach numbers from
+  // the admissible Mach number, per Mach number (method_defaults.h); off: `unified` as given.
+  bool choose_steady_euler = true, choose_influence_mach = true;
+  BluntFaceModel blunt_faces = BluntFaceModel::kModifiedNewtonian;
+  // The compressibility axes (rows: the model's axes in body coordinates), or each case's own
+  // wind axes (solved at zero incidence there, a model per case).
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+  bool wind_axes = false;
+  // The loads of the component "base" at this Cp (vacuum: the vacuum limit -2/(γM²)); none:
+  // forebody loads.
+  enum class Base { kNone, kVacuum, kValue } base = Base::kNone;
+  double base_cp = 0;
+  // The hinge moment of this component (-1: none) about the y-parallel axis through `hinge`.
+  int hinged_component = -1;
+  Eigen::Vector3d hinge = Eigen::Vector3d::Zero();
+};
+
+// The k -> 0 limit of the damping derivatives is evaluated at this k (their O(k^2) change is
+// ~1e-6 relative there, far below the discretisation error; docs/unsteady-linear.md).
+inline constexpr double kQuasiSteadyK = 1e-3;
+
+// Wind axes: the static derivatives are central differences of the wind-axis solutions at ±this α
+// [rad] (0.5°; CN is odd in α, so the error is O(h²) ~ 1e-4 relative).
+inline constexpr double kWindDerivativeStep = 0.5 * 3.14159265358979323846 / 180.0;
+
+// A phase change above this across one panel (λ Δx) leaves fewer than ~10 panels per pressure
+// wavelength: Harmonic() warns.
+inline constexpr double kMaxPhasePerPanel = 0.6;
+
+class MachPoint;
+
+class PanelAnalysis {
+ public:
+  // `body` (body axes) must outlive the analysis and its points. Throws InputError for a hinged
+  // component or motion that does not fit the panels.
+  PanelAnalysis(const Panels& body, const LoadReference& reference, AnalysisSpec spec,
+                std::vector<MotionField> motions = {});
+  // Its points refer to it: it stays where it was built.
+  PanelAnalysis(const PanelAnalysis&) = delete;
+  PanelAnalysis& operator=(const PanelAnalysis&) = delete;
+
+  // Assembles and factors at `mach`; throws CaseError (superinclined, detached, not converged),
+  // InputError and ResourceLimitError.
+  MachPoint At(double mach) const;
+
+  const Panels& body() const { return *body_; }
+  const Panels& model_panels() const { return rotated_ ? axis_panels_ : *body_; }  // in spec().axes
+  const LoadReference& reference() const { return reference_; }
+  const AnalysisSpec& spec() const { return spec_; }
+  const std::vector<MotionField>& motions() const { return motions_; }
+  const std::vector<bool>& included_components() const { return include_; }  // in the loads
+  int MotionIndex(const std::string& name) const;                            // -1: none
+  // Wind axes are an option for comparisons: why, with β tan δ_max at the highest of `machs`.
+  std::string WindAxisWarning(const std::vector<double>& machs) const;
+
+ private:
+  const Panels* body_;
+  LoadReference reference_;
+  AnalysisSpec spec_;
+  std::vector<MotionField> motions_;
+  bool rotated_ = false;
+  Panels axis_panels_;
+  std::vector<bool> include_;
+  int base_ = -1;
+  friend class MachPoint;
+};
+
+// One (α, β) at a Mach number.
+struct SteadyCase {
+  SteadySurfaceFlow flow;  // Cp with the base pressure applied
+  BodyLoads loads;         // body and wind axes
+  std::optional<double> Ch;
+  std::vector<BodyLoads> components;  // per component of the panels
+  std::vector<std::string> notes;     // e.g. panels at the vacuum limit, a wind-axis model's warning
+  std::optional<PanelFields> fields;  // with_fields
+};
+
+// Per unit generalized coordinate of each motion, about a case's mean flow.
+struct MotionCaseLoads {
+  std::vector<ComplexBodyLoads> loads;                  // per motion
+  std::vector<std::optional<std::complex<double>>> Ch;  // per motion, with a hinged component
+  std::vector<std::vector<std::complex<double>>> gaf;   // Q_ij: row i the mode doing work, column j the pressure
+  std::vector<std::vector<std::complex<double>>> cp;    // per motion, per panel
+};
+
+class HarmonicPoint {
+ public:
+  double k() const { return k_; }
+  // With pitch and plunge among the motions: their derivatives at α = β = 0 (k = 0: the k -> 0
+  // limit, evaluated at kQuasiSteadyK); rates per q L_ref / V.
+  const std::optional<PitchPlungeDerivatives>& dynamic() const { return dynamic_; }
+  double k_eval() const { return k_eval_; }
+  // k > 0: the harmonic model (nullptr at k = 0, where only the derivatives exist).
+  const UnsteadyLinearModel* model() const { return model_.get(); }
+  const std::string& warning() const { return warning_; }  // mesh too coarse for the wave (or empty)
+  // Every motion's loads about `c`'s mean flow (k > 0 only). Throws InputError.
+  MotionCaseLoads Loads(const SteadyCase& c) const;
+
+ private:
+  friend class MachPoint;
+  const PanelAnalysis* analysis_ = nullptr;
+  double k_ = 0, k_eval_ = 0;
+  std::unique_ptr<UnsteadyLinearModel> model_;
+  std::optional<PitchPlungeDerivatives> dynamic_;
+  std::string warning_;
+};
+
+class MachPoint {
+ public:
+  MachPoint(const PanelAnalysis& analysis, double mach);
+
+  double mach() const { return mach_; }
+  // The automatic choices made at this Mach number (steady Euler form, influence Mach numbers,
+  // blunt faces), with their reasons.
+  const std::vector<AutomaticChoice>& choices() const { return choices_; }
+  // The unified model's equivalent Mach number, margin and panel counts (empty for linear).
+  const std::optional<UnifiedSetup>& unified() const { return unified_; }
+  const std::string& warning() const { return warning_; }            // the unified set-up's (or empty)
+  const std::vector<char>& newtonian() const { return newtonian_; }  // blunt-face panels (empty: none)
+  // Per radian about the moment centre; xcp from the apex over L_ref.
+  double CN_alpha() const { return CN_alpha_; }
+  double Cm_alpha() const { return Cm_alpha_; }
+  double xcp() const { return xcp_; }
+  const SteadyLinearModel& model() const { return *model_; }
+  const SteadySurfaceFlow& zero_incidence() const { return f0_; }
+
+  // Throws InputError (β ≠ 0 on a half body), CaseError (a wind-axis model), NumericalError.
+  SteadyCase Solve(double alpha, double beta, bool with_fields = false) const;
+  // The harmonic model at k (k > 0) with every motion and, with pitch and plunge, the dynamic
+  // derivatives. Throws std::runtime_error subclasses (a motion, numerical, superinclined).
+  HarmonicPoint Harmonic(double k) const;
+
+ private:
+  // The flow of (a, b) on its own wind axes (the model lives only in the call).
+  SteadyCase SolveInWindAxes(double a, double b, bool with_fields) const;
+  void Finish(const SteadyLinearModel& m, const Eigen::Matrix3d& axes, double a, double b, bool with_fields,
+              SteadyCase& c) const;
+  std::unique_ptr<UnsteadyLinearModel> HarmonicModel(double k) const;
+
+  const PanelAnalysis* analysis_;
+  double mach_;
+  std::vector<AutomaticChoice> choices_;
+  std::optional<UnifiedSetup> unified_;
+  std::string warning_;
+  std::vector<char> newtonian_;
+  SteadyLinearOptions base_options_;  // with the blunt faces: the options of every model here
+  UnifiedOptions unified_options_;    // resolved
+  UnsteadyLinearOptions unsteady_options_;
+  std::unique_ptr<SteadyLinearModel> model_;
+  SteadySurfaceFlow f0_;
+  double CN_alpha_ = 0, Cm_alpha_ = 0, xcp_ = 0;
+};
+
+}  // namespace hypan::engine

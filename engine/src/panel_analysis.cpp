@@ -1,0 +1,219 @@
+#include "hypan/engine/panel_analysis.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "hypan/engine/errors.h"
+#include "hypan/engine/taylor_maccoll.h"
+#include "hypan/kernels/pressure_rules.h"
+
+namespace hypan::engine {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+std::complex<double> ComplexOf(const ComplexBodyLoads& l, double BodyLoads::*f) { return {l.re.*f, l.im.*f}; }
+
+}  // namespace
+
+PanelAnalysis::PanelAnalysis(const Panels& body, const LoadReference& reference, AnalysisSpec spec,
+                             std::vector<MotionField> motions)
+    : body_(&body), reference_(reference), spec_(std::move(spec)), motions_(std::move(motions)) {
+  rotated_ = !spec_.axes.isIdentity(0);
+  if (rotated_) axis_panels_ = RotatedPanels(body, spec_.axes);
+  base_ = body.ComponentIndex("base");
+  include_ = ForebodyComponents(body, spec_.base != AnalysisSpec::Base::kNone && base_ >= 0);
+  if (spec_.hinged_component >= static_cast<int>(body.component_names.size()))
+    throw InputError("hinge",
+                     fmt::format("hinged component {} of {}", spec_.hinged_component, body.component_names.size()));
+}
+
+MachPoint PanelAnalysis::At(double mach) const { return MachPoint(*this, mach); }
+
+int PanelAnalysis::MotionIndex(const std::string& name) const {
+  for (std::size_t i = 0; i < motions_.size(); ++i)
+    if (motions_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+std::string PanelAnalysis::WindAxisWarning(const std::vector<double>& machs) const {
+  double tan_max = 0;
+  for (std::size_t i = 0; i < body_->count; ++i) {
+    const double nx = -body_->normal[0][i];  // sin δ of a panel facing the stream
+    if (nx > 0 && nx < 1) tan_max = std::max(tan_max, nx / std::sqrt(1 - nx * nx));
+  }
+  const double mach = machs.empty() ? 0 : *std::max_element(machs.begin(), machs.end());
+  return fmt::format(
+      "compressibility_axis = \"wind\": each case is linearised about its own stream, off the body's "
+      "axis; CN_alpha then changes at first order in alpha by terms of order (beta tan delta)^2 (here "
+      "{:.2f} at M {}), and the unified model's local cones become tangent cones to the stream. The "
+      "default axis follows the body (docs/steady-linear.md, \"Compressibility axis\")",
+      std::sqrt(std::max(mach * mach - 1, 0.0)) * tan_max, mach);
+}
+
+MachPoint::MachPoint(const PanelAnalysis& analysis, double mach)
+    : analysis_(&analysis), mach_(mach), unified_options_(analysis.spec().unified) {
+  const AnalysisSpec& spec = analysis.spec();
+  const Panels& panels = analysis.model_panels();
+  base_options_ = spec.steady;
+  // The blunt-face (Newtonian) panels at this Mach number: the base options of every model here.
+  const BluntFaceModel blunt = spec.blunt_faces;
+  newtonian_ =
+      BluntFacePanels(panels, ActiveFlags(panels, base_options_.passive_components), mach, base_options_.gamma, blunt);
+  const auto count = std::count(newtonian_.begin(), newtonian_.end(), 1);
+  if (count == 0) newtonian_.clear();
+  base_options_.newtonian = newtonian_;
+  if (count > 0) {
+    base_options_.newtonian_cp_max = NewtonianCpMax(blunt, mach, base_options_.gamma);
+    choices_.push_back({"blunt_faces", BluntFaceModelName(blunt),
+                        fmt::format("{} panels face the stream beyond the cone detachment half-angle {:.1f} deg at "
+                                    "M = {}: Newtonian, Cp_max = {:.4f}",
+                                    count, DetachmentAtMach(mach, base_options_.gamma).half_angle / kDeg, mach,
+                                    base_options_.newtonian_cp_max)});
+  }
+  unsteady_options_ = spec.unsteady;
+  double solve_mach = mach;
+  SteadyLinearOptions options = base_options_;
+  if (spec.model == PanelModelKind::kUnified) {
+    const std::vector<char> active = ActiveFlags(panels, base_options_);
+    if (spec.choose_steady_euler) {
+      AutomaticChoice c = ChooseSteadyEuler(SimilarityParameter(panels, active, mach));
+      unified_options_.shock_expansion = c.value == "shock-expansion";
+      choices_.push_back(std::move(c));
+    }
+    if (spec.choose_influence_mach && unified_options_.local) {
+      AutomaticChoice c = ChooseInfluenceMach(AdmissibleMach(panels, active), mach);
+      unified_options_.receiver_mach = c.value == "receiver";
+      choices_.push_back(std::move(c));
+    }
+    unified_ = PrepareUnified(panels, mach, analysis.reference().length, base_options_, spec.unsteady, unified_options_,
+                              spec.harmonic);
+    solve_mach = unified_->equivalent.mach;
+    options = unified_->steady;
+    unsteady_options_ = unified_->unsteady;
+    warning_ = unified_->warning;
+  }
+  model_ = std::make_unique<SteadyLinearModel>(panels, solve_mach, options);
+  f0_ = model_->SolveDirection(FlowDirectionOf(0, 0).In(spec.axes), 0, 0);
+  const LoadReference& ref = analysis.reference();
+  BodyLoads la = IntegrateLoads(analysis.body(), f0_.cp_alpha, ref, analysis.included_components());
+  if (spec.wind_axes) {  // the axes turn with α: the derivative of the wind-axis solutions themselves
+    const double h = kWindDerivativeStep;
+    const BodyLoads up = SolveInWindAxes(h, 0, false).loads, down = SolveInWindAxes(-h, 0, false).loads;
+    la.CN = (up.CN - down.CN) / (2 * h);
+    la.Cm = (up.Cm - down.Cm) / (2 * h);
+  }
+  CN_alpha_ = la.CN;
+  Cm_alpha_ = la.Cm;
+  xcp_ = ref.moment_center.x() / ref.length - la.Cm / la.CN;
+}
+
+void MachPoint::Finish(const SteadyLinearModel& m, const Eigen::Matrix3d& axes, double a, double b, bool with_fields,
+                       SteadyCase& c) const {
+  const PanelAnalysis& an = *analysis_;
+  const AnalysisSpec& spec = an.spec();
+  const Panels& panels = an.body();
+  const double vacuum_cp = kernels::VacuumCp(mach_, spec.steady.gamma);
+  if (spec.base != AnalysisSpec::Base::kNone && an.base_ >= 0) {
+    const double cpb = spec.base == AnalysisSpec::Base::kVacuum ? vacuum_cp : spec.base_cp;
+    for (std::size_t i = 0; i < panels.count; ++i)
+      if (panels.component[i] == an.base_) c.flow.cp[i] = cpb;
+  }
+  if (with_fields) c.fields = ComputePanelFields(m, c.flow, c.flow.cp, panels, axes, mach_, an.reference().area);
+  c.loads = IntegrateLoads(panels, c.flow.cp, an.reference(), an.included_components());
+  AddWindAxisLoads(c.loads, a, b);
+  if (spec.hinged_component >= 0)
+    c.Ch = HingeMoment(panels, c.flow.cp, spec.hinged_component, spec.hinge, an.reference());
+  c.components = IntegrateComponentLoads(panels, c.flow.cp, an.reference());
+  if (c.flow.vacuum_panels)
+    c.notes.push_back(fmt::format("{} panels at the vacuum limit Cp = {:.4f}", c.flow.vacuum_panels, vacuum_cp));
+}
+
+SteadyCase MachPoint::SolveInWindAxes(double a, double b, bool with_fields) const {
+  const PanelAnalysis& an = *analysis_;
+  const FlowDirection flow = FlowDirectionOf(a, b);
+  const Eigen::Matrix3d wind = AxesAlong(flow.v);
+  const Panels wp = RotatedPanels(an.body(), wind);
+  double solve_mach = mach_;
+  SteadyLinearOptions o = base_options_;
+  SteadyCase c;
+  if (an.spec().model == PanelModelKind::kUnified) {
+    const UnifiedSetup u =
+        PrepareUnified(wp, mach_, an.reference().length, base_options_, an.spec().unsteady, unified_options_, false);
+    solve_mach = u.equivalent.mach;
+    o = u.steady;
+    if (!u.warning.empty() && u.warning != warning_) c.notes.push_back(u.warning);
+  }
+  const SteadyLinearModel model(wp, solve_mach, o);
+  c.flow = model.SolveDirection(flow.In(wind), a, b);
+  Finish(model, wind, a, b, with_fields, c);
+  return c;
+}
+
+SteadyCase MachPoint::Solve(double alpha, double beta, bool with_fields) const {
+  const PanelAnalysis& an = *analysis_;
+  if (an.body().mirror_y && beta != 0)
+    throw InputError("beta", "a half body (mirrored across y = 0) needs a symmetric flow: beta = 0");
+  if (an.spec().wind_axes && (alpha != 0 || beta != 0)) return SolveInWindAxes(alpha, beta, with_fields);
+  SteadyCase c;
+  c.flow = model_->SolveDirection(FlowDirectionOf(alpha, beta).In(an.spec().axes), alpha, beta);
+  Finish(*model_, an.spec().axes, alpha, beta, with_fields, c);
+  return c;
+}
+
+std::unique_ptr<UnsteadyLinearModel> MachPoint::HarmonicModel(double k) const {
+  auto u = std::make_unique<UnsteadyLinearModel>(*model_, k, analysis_->reference().length, unsteady_options_);
+  for (const auto& motion : analysis_->motions()) u->AddMotion(motion);
+  return u;
+}
+
+HarmonicPoint MachPoint::Harmonic(double k) const {
+  const PanelAnalysis& an = *analysis_;
+  HarmonicPoint h;
+  h.analysis_ = analysis_;
+  h.k_ = k;
+  if (k > 0) h.model_ = HarmonicModel(k);
+  const int pitch = an.MotionIndex("pitch"), plunge = an.MotionIndex("plunge");
+  if (pitch >= 0 && plunge >= 0) {
+    std::unique_ptr<UnsteadyLinearModel> quasi;
+    const UnsteadyLinearModel& dm = k > 0 ? *h.model_ : *(quasi = HarmonicModel(kQuasiSteadyK));
+    h.k_eval_ = dm.k();
+    const auto& inc = an.included_components();
+    const ComplexBodyLoads lp = IntegrateComplexLoads(an.body(), dm.Pressure(f0_, pitch).cp, an.reference(), inc);
+    const ComplexBodyLoads lz = IntegrateComplexLoads(an.body(), dm.Pressure(f0_, plunge).cp, an.reference(), inc);
+    h.dynamic_ = DerivativesFromPitchPlunge(ComplexOf(lp, &BodyLoads::CN), ComplexOf(lp, &BodyLoads::Cm),
+                                            ComplexOf(lz, &BodyLoads::CN), ComplexOf(lz, &BodyLoads::Cm), h.k_eval_);
+  }
+  if (h.model_ && h.model_->statistics().max_phase_per_panel > kMaxPhasePerPanel)
+    h.warning_ = fmt::format(
+        "k = {}: the phase changes by up to {:.2f} rad across a panel (λ Δx); below {} the mesh "
+        "resolves the pressure wave (refine axially)",
+        k, h.model_->statistics().max_phase_per_panel, kMaxPhasePerPanel);
+  return h;
+}
+
+MotionCaseLoads HarmonicPoint::Loads(const SteadyCase& c) const {
+  if (!model_) throw InputError("k", "motion loads need k > 0");
+  const PanelAnalysis& an = *analysis_;
+  const auto& motions = an.motions();
+  const auto& inc = an.included_components();
+  const AnalysisSpec& spec = an.spec();
+  MotionCaseLoads out;
+  for (std::size_t m = 0; m < motions.size(); ++m) out.cp.push_back(model_->Pressure(c.flow, m).cp);
+  for (std::size_t m = 0; m < motions.size(); ++m) {
+    out.loads.push_back(IntegrateComplexLoads(an.body(), out.cp[m], an.reference(), inc));
+    out.Ch.push_back(
+        spec.hinged_component >= 0
+            ? std::optional(ComplexHingeMoment(an.body(), out.cp[m], spec.hinged_component, spec.hinge, an.reference()))
+            : std::nullopt);
+  }
+  out.gaf.assign(motions.size(), std::vector<std::complex<double>>(motions.size()));
+  for (std::size_t i = 0; i < motions.size(); ++i)
+    for (std::size_t j = 0; j < motions.size(); ++j)
+      out.gaf[i][j] = GeneralizedForce(an.body(), out.cp[j], motions[i], an.reference(), inc);
+  return out;
+}
+
+}  // namespace hypan::engine
