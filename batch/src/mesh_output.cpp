@@ -9,6 +9,7 @@
 #include <fstream>
 #include <map>
 #include <stdexcept>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -131,9 +132,19 @@ void WriteVtp(const engine::SurfaceMesh& m, const std::string& path, const std::
     s += "</DataArray>\n";
   }
   s += "</CellData>\n</Piece>\n</PolyData>\n";
-  // Component names, in id order, as a comment ParaView ignores.
+  // Component names, in id order, as a comment ParaView ignores; percent-encoded (space, '%', '-',
+  // markup and unprintable bytes) so that a name stays one token and "--" never ends the comment.
   s += "<!-- components:";
-  for (const auto& name : m.component_names) s += " " + name;
+  for (const auto& name : m.component_names) {
+    s += ' ';
+    for (const char c : name) {
+      const auto u = static_cast<unsigned char>(c);
+      if (u <= 0x20 || u >= 0x7f || std::string_view("%-<>&").find(c) != std::string_view::npos)
+        s += fmt::format("%{:02X}", u);
+      else
+        s += c;
+    }
+  }
   s += " -->\n</VTKFile>\n";
   WriteFileAtomically(path, s);
 }

@@ -3,6 +3,7 @@
 #include "vtk_mesh_io.h"
 
 #include <algorithm>
+#include <cctype>
 #include <climits>
 #include <cmath>
 #include <memory>
@@ -198,7 +199,8 @@ class VtpParser {
     target_->text.append(s, static_cast<std::size_t>(len));
   }
 
-  // hypan's WriteVtp stores the component names, in id order, as "<!-- components: a b -->".
+  // hypan's WriteVtp stores the component names, in id order, as "<!-- components: a b -->",
+  // each percent-encoded (%XX: a byte; anything else literal, as older files wrote them).
   void Comment(const XML_Char* data) {
     if (!error_.empty()) return;
     const std::string_view text = Trim(data);
@@ -207,8 +209,22 @@ class VtpParser {
     comment_names_.clear();
     Tokens tok(text.substr(kKey.size()));
     std::string_view t;
-    while (tok.Next(t)) comment_names_.emplace_back(t);
+    while (tok.Next(t)) comment_names_.push_back(PercentDecoded(t));
     have_comment_names_ = true;
+  }
+
+  static std::string PercentDecoded(std::string_view t) {
+    auto hex = [](char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; };
+    std::string out;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (t[i] == '%' && i + 2 < t.size() && hex(t[i + 1]) && hex(t[i + 2])) {
+        out += static_cast<char>(std::stoi(std::string(t.substr(i + 1, 2)), nullptr, 16));
+        i += 2;
+      } else {
+        out += t[i];
+      }
+    }
+    return out;
   }
 
   long long PieceCount(const VtpPiece& piece, const std::string& value, const char* what) const {

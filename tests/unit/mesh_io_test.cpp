@@ -579,6 +579,12 @@ TEST_F(MeshIo, VtpRoundTripThroughWriteVtp) {
     for (int k = 0; k < 3; ++k) ASSERT_EQ(rb.vertices[rb.triangles[t][k]], body.vertices[body.triangles[t][k]]);
     ASSERT_EQ(rb.component[t], body.component[t]);
   }
+  // Names with spaces (STL solid names may have them), "--" (which would end an XML comment), '%'
+  // and a non-ASCII byte: written percent-encoded, read back as they were.
+  SurfaceMesh named = TwoComponentMesh();
+  named.component_names = {"left wing", "a--b%20\xC3\xA9"};
+  hypan::batch::WriteVtp(named, path);
+  EXPECT_EQ(ReadMesh(path).component_names, named.component_names);
 }
 
 // Hand-written .vtp: a quad and a triangle, two Pieces, no component names comment.
