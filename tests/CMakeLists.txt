@@ -94,7 +94,10 @@ if(HYPAN_BUILD_PYTHON)
   add_test(NAME python_example
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
                    ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/python/examples/cn_alpha_against_mach.py)
-  set_tests_properties(python_example PROPERTIES LABELS python)
+  add_test(NAME python_example_analysis
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR}/python
+                   ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/python/examples/nose_length_study.py)
+  set_tests_properties(python_example python_example_analysis PROPERTIES LABELS python)
 endif()
 
 # The C++ package: install, find_package(hypan) from a separate project, link hypan::hypan, run

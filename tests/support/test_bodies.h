@@ -1,8 +1,21 @@
 #pragma once
-// Body specs shared by tests and benchmarks.
+// Body specs shared by tests and benchmarks, and the exact sharp cone they are checked against.
+#include <numbers>
+
 #include "hypan/engine/bodies.h"
+#include "hypan/engine/cone_theory.h"
 
 namespace hypan::testing_support {
+
+// Exact inviscid theory of a sharp cone (Taylor-Maccoll, first-order incidence, Brong's rates)
+// of half-angle sigma_deg at `mach`, rates about pivot x / length.
+inline engine::ConeReport ExactCone(double sigma_deg, double mach, double pivot = 0) {
+  engine::ConeQuery q;
+  q.mach = mach;
+  q.half_angle = sigma_deg * std::numbers::pi / 180;
+  q.pivot_over_length = pivot;
+  return engine::SolveConeTheory(q);
+}
 
 // A tangent-ogive nose plus cylinder, other fields at their defaults.
 inline engine::BodySpec OgiveCylinder(double nose_length, double diameter, double cylinder_length) {

@@ -25,14 +25,6 @@ LoadReference UnitCone(double sigma_deg, double pivot) {
   return {std::numbers::pi * rb * rb, 1.0, Eigen::Vector3d(pivot, 0, 0)};
 }
 
-ConeReport Exact(double sigma_deg, double mach, double pivot) {
-  ConeQuery q;
-  q.mach = mach;
-  q.half_angle = sigma_deg * kDeg;
-  q.pivot_over_length = pivot;
-  return SolveConeTheory(q);
-}
-
 // Defaults (unified, automatic choices): CN_α within 1.5 % and the damping sums within 3 % of
 // exact theory on a 30 x 40 half cone, the guards of the unified model's own cone tests.
 TEST(PanelAnalysis, DefaultsFollowExactConeTheory) {
@@ -43,7 +35,7 @@ TEST(PanelAnalysis, DefaultsFollowExactConeTheory) {
   const PanelAnalysis a(p, UnitCone(10, pivot), spec, {PitchMotion(p, pivot, 1.0), PlungeMotion(p, 1.0)});
   for (double mach : {3.0, 10.0}) {
     const MachPoint point = a.At(mach);
-    const ConeReport e = Exact(10, mach, pivot);
+    const ConeReport e = testing_support::ExactCone(10, mach, pivot);
     EXPECT_NEAR(point.CN_alpha() / e.statics.cn_alpha, 1, 0.015) << mach;
     EXPECT_FALSE(point.choices().empty());  // the automatic choices are recorded
     ASSERT_TRUE(point.unified().has_value());

@@ -52,14 +52,6 @@ ConeResult UnifiedCone(const Panels& p, double sigma_deg, double mach, bool rate
   return r;
 }
 
-ConeReport Exact(double sigma_deg, double mach, double pivot = 0) {
-  ConeQuery q;
-  q.mach = mach;
-  q.half_angle = sigma_deg * kDeg;
-  q.pivot_over_length = pivot;
-  return SolveConeTheory(q);
-}
-
 // Paper Figs. 9-10: CN_α of 10 and 20 deg cones from near shock detachment to M 20. The in-phase
 // correction subtracts the closed-form linear cone at M_e, so what remains is the panel method's
 // own discretisation error against that cone: measured 0.02-1.19 % on this 24 x 32 mesh, the
@@ -73,7 +65,7 @@ TEST(UnifiedModel, ConeNormalForceSlopeFollowsEulerFromDetachmentToMach20) {
     const Panels p = MakePanels(MakeBody(testing_support::Cone(c.sigma, 24, 32, true)));
     for (double M : c.mach) {
       const ConeResult r = UnifiedCone(p, c.sigma, M, false);
-      const double exact = Exact(c.sigma, M).statics.cn_alpha;
+      const double exact = testing_support::ExactCone(c.sigma, M).statics.cn_alpha;
       EXPECT_NEAR(r.cn_alpha / exact, 1.0, 0.015) << c.sigma << " deg, M " << M;
       EXPECT_GT(r.setup.margin, 0.1) << c.sigma << " deg, M " << M;
       EXPECT_EQ(r.setup.clamped_panels, 0u);
@@ -94,7 +86,7 @@ TEST(UnifiedModel, ConeDampingFollowsBrongFromDetachmentToMach20) {
     for (double M : c.mach)
       for (double pivot : {0.0, 0.6}) {
         const ConeResult r = UnifiedCone(p, c.sigma, M, true, pivot);
-        const ConeReport e = Exact(c.sigma, M, pivot);
+        const ConeReport e = testing_support::ExactCone(c.sigma, M, pivot);
         EXPECT_NEAR(r.damping / e.dynamic.CnqPlusCnalphadot(), 1.0, 0.03) << c.sigma << " deg, M " << M << " pivot " << pivot;
         EXPECT_NEAR(r.m_damping / e.dynamic.CmqPlusCmalphadot(), 1.0, 0.03) << c.sigma << " deg, M " << M << " pivot " << pivot;
       }
@@ -329,7 +321,7 @@ TEST(UnifiedModel, PhysicalTimeTermsOption) {
   UnifiedOptions plain, plain_physical, physical;  // (a cone: the local and the body rule agree)
   plain.correction = plain_physical.correction = false;
   plain_physical.physical_time_terms = physical.physical_time_terms = true;
-  const double exact = Exact(20, 20).dynamic.CnqPlusCnalphadot();
+  const double exact = testing_support::ExactCone(20, 20).dynamic.CnqPlusCnalphadot();
   EXPECT_GT(UnifiedCone(p, 20, 20, true, 0, plain).damping, 0.5 * exact);
   EXPECT_LT(UnifiedCone(p, 20, 20, true, 0, plain_physical).damping, 0.0);
   EXPECT_NEAR(UnifiedCone(p, 20, 20, true, 0, physical).damping / exact, 1.0, 0.03);

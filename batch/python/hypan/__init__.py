@@ -90,8 +90,8 @@ def _job_text(job):
 
 
 def analysis(job):
-    """The engine's analysis of a job's body (its [body], [reference], [method] and [motion];
-    [flow] only for γ): a = hypan.analysis(job); p = a.at(mach) assembles and factors the steady
+    """The engine's analysis of a job's body (its [body], [reference], [method] and [motion]; the
+    job is checked as for run, but of [flow] only γ is used): a = hypan.analysis(job); p = a.at(mach) assembles and factors the steady
     model once; p.CN_alpha, p.Cm_alpha, p.xcp, p.choices; p.solve(alpha_deg, beta_deg=0,
     fields=False) gives the loads and numpy panel arrays (cp; with fields velocity, force,
     mach_local, source, cp_<rule>); p.harmonic(k) the pitch-and-plunge derivatives (per q L/V).
