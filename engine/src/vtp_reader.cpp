@@ -119,8 +119,9 @@ class VtpParser {
 
   void Start(std::string_view name, const XML_Char** attrs) {
     if (!error_.empty()) return;
-    const std::string_view parent = stack_.empty() ? std::string_view() : std::string_view(stack_.back());
-    stack_.emplace_back(name);
+    stack_.emplace_back(name);  // before taking a view into the stack: a push may move its strings
+    const std::string_view parent =
+        stack_.size() < 2 ? std::string_view() : std::string_view(stack_[stack_.size() - 2]);
     if (stack_.size() == 1) {
       if (name != "VTKFile") return Stop(fmt::format("the root element is {}, not VTKFile", Quote(name)));
       saw_root_ = true;
