@@ -27,16 +27,17 @@
 #include "hypan/batch/cone_cases.h"
 #include "hypan/batch/damaged_file_probe.h"
 #include "hypan/batch/hdf5_results.h"
-#include "hypan/batch/mpi_team.h"
-#include "hypan/batch/sweep.h"
 #include "hypan/batch/job.h"
 #include "hypan/batch/job_runner.h"
 #include "hypan/batch/mesh_output.h"
+#include "hypan/batch/mpi_team.h"
 #include "hypan/batch/panel_cases.h"
 #include "hypan/batch/report.h"
+#include "hypan/batch/sweep.h"
 #include "hypan/engine/bodies.h"
 #include "hypan/engine/cone_theory.h"
 #include "hypan/engine/errors.h"
+#include "hypan/engine/mesh_io.h"
 #include "hypan/version.h"
 
 namespace {
@@ -206,7 +207,11 @@ int RunJobOf(const RunArgs& a) {
         if (!a.cp.empty()) spdlog::warn("--cp: the cone models have no panels; no file written");
       } else {
         o.cp_vtp = a.cp.empty() ? job.output.cp_vtp : a.cp;
-        if (!o.cp_vtp.empty()) CheckOutputPath(o.cp_vtp, a.cp.empty() ? "[output] cp" : "--cp");
+        if (!o.cp_vtp.empty()) {
+          const std::string option = a.cp.empty() ? "[output] cp" : "--cp";
+          CheckOutputPath(o.cp_vtp, option);
+          OutputFormat(o.cp_vtp, option, false);
+        }
       }
       o.log = LogInfo;
       r = RunJobCases(job, o);
@@ -286,13 +291,17 @@ int RunMesh(const MeshArgs& a) {
   using namespace hypan::batch;
   return WithInputErrors(a.job, [&] {
     const Job job = ParseJobFile(a.job, JobPurpose::kGeometry);
+    const MeshFileFormat format = a.vtp.empty() ? MeshFileFormat::kVtp : OutputFormat(a.vtp, "-o", true);
     if (!a.vtp.empty()) CheckOutputPath(a.vtp, "-o");
     const hypan::engine::BodySurface surface = hypan::engine::MakeBodySurface(job.body);
     for (const auto& w : surface.warnings) spdlog::warn("{}", w);
     const hypan::engine::SurfaceMesh& mesh = surface.mesh;
     const hypan::engine::MeshProperties props = hypan::engine::ComputeMeshProperties(mesh);
     if (!a.vtp.empty()) {
-      WriteVtp(mesh, a.vtp);
+      if (format == MeshFileFormat::kStl)
+        hypan::engine::WriteStl(mesh, a.vtp, false);
+      else
+        WriteVtp(mesh, a.vtp);
       spdlog::info("wrote {} panels to {}{}", mesh.triangles.size(), a.vtp, mesh.mirror_y ? " (the stored half body)" : "");
     }
     if (a.json)
@@ -328,7 +337,8 @@ int main(int argc, char** argv) {
   MeshArgs mesh;
   auto* mesh_cmd = app.add_subcommand("mesh", "panel the job's body: summary and/or a .vtp file");
   mesh_cmd->add_option("job", mesh.job, "job file")->required();
-  mesh_cmd->add_option("-o,--output", mesh.vtp, "write the paneled surface (VTK XML PolyData, .vtp)");
+  mesh_cmd->add_option("-o,--output", mesh.vtp,
+                       "write the paneled surface: FILE.vtp (VTK XML PolyData) or FILE.stl (ASCII STL)");
   mesh_cmd->add_flag("--summary", mesh.summary, "print the geometric report (default without -o)");
   mesh_cmd->add_flag("--json", mesh.json, "print the report as JSON");
 

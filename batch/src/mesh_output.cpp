@@ -2,6 +2,7 @@
 
 #include "hypan/batch/job.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -71,6 +72,15 @@ void CheckOutputPath(const std::string& path, const std::string& option) {
     throw JobError(fmt::format("{} {}: the folder {} does not exist", option, path, parent.string()));
   if (access(parent.c_str(), W_OK | X_OK) != 0)
     throw JobError(fmt::format("{} {}: the folder {} is not writable", option, path, parent.string()));
+}
+
+MeshFileFormat OutputFormat(const std::string& path, const std::string& option, bool stl_too) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".vtp") return MeshFileFormat::kVtp;
+  if (stl_too && ext == ".stl") return MeshFileFormat::kStl;
+  throw JobError(fmt::format("{} {}: the file must be named .vtp (VTK XML PolyData){}", option, path,
+                             stl_too ? " or .stl (ASCII STL)" : ""));
 }
 
 void WriteFileAtomically(const std::string& path, const std::string& text) {

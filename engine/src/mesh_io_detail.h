@@ -1,5 +1,5 @@
 #pragma once
-// Private to the mesh readers (mesh_io.cpp, vtk_mesh_io.cpp): error reporting, hand-written
+// Private to the mesh readers (mesh_io.cpp, vtk_legacy_reader.cpp, vtp_reader.cpp): error reporting, hand-written
 // tokenising and number parsing shared by the text formats.
 #include <cstddef>
 #include <optional>

@@ -246,8 +246,8 @@ class Cli(unittest.TestCase):
                             self.assertAlmostEqual(rules["linear"][i], -2 * (velocity[i][0] - 1), places=9)
 
     def test_vtp_files_hypan_writes_read_back_as_the_same_body(self):
-        # mesh -o and run --cp write .vtp; imported, either is the body it came from (vertices to
-        # 17 digits, components by name, the base passive): the same derivatives to round-off.
+        # mesh -o writes .vtp or .stl, run --cp .vtp; imported, each is the body it came from
+        # (vertices to 17 digits, components by name, the base passive): the same derivatives.
         flow = '[flow]\nmach = [2, 6]\nalpha_deg = [2]\n[reference]\narea = 0.785\nlength = 6\n'
         body = ('[body]\nkind = "ogive-cylinder"\nnose_length = 3\ndiameter = 1\ncylinder_length = 3\n'
                 'axial_panels = 12\ncircumferential_panels = 12\n')
@@ -255,10 +255,17 @@ class Cli(unittest.TestCase):
             job = Path(d) / "p.toml"
             job.write_text(body + flow)
             self.assertEqual(run("mesh", str(job), "-o", str(Path(d) / "m.vtp")).returncode, 0)
+            self.assertEqual(run("mesh", str(job), "-o", str(Path(d) / "m.stl")).returncode, 0)
+            self.assertTrue((Path(d) / "m.stl").read_text().startswith("solid "))  # STL, as its name says
+            for args in (["mesh", str(job), "-o", str(Path(d) / "m.vtk")], ["run", str(job), "--cp", str(Path(d) / "c.vtk")]):
+                p = run(*args)  # a name that says another format is refused, nothing written
+                self.assertEqual(p.returncode, 2, p.stderr)
+                self.assertIn("must be named .vtp", p.stderr)
+            self.assertFalse((Path(d) / "m.vtk").exists() or (Path(d) / "c.vtk").exists())
             p = run("run", str(job), "--json", "--cp", str(Path(d) / "cp.vtp"), "--quiet")
             self.assertEqual(p.returncode, 0, p.stderr)
             want = [r["CN_alpha"] for r in json.loads(p.stdout)["derivatives"]]
-            for name in ["m.vtp", "cp.vtp"]:
+            for name in ["m.vtp", "cp.vtp", "m.stl"]:
                 imported = Path(d) / f"i-{name}.toml"
                 imported.write_text(f'[body]\nkind = "mesh"\nfile = "{name}"\n' + flow)
                 p = run("run", str(imported), "--json", "--quiet")

@@ -28,6 +28,12 @@ void WriteVtp(const engine::SurfaceMesh& mesh, const std::string& path, const st
 // existing folder or device, in an existing writable folder. Throws JobError naming both.
 void CheckOutputPath(const std::string& path, const std::string& option);
 
+// The format of an output file by its extension (case-insensitive): ".vtp" (VTK XML PolyData)
+// or, with `stl_too`, ".stl" (ASCII STL, one solid per component). Any other name is refused with
+// a JobError naming `option`, so that no file holds a format its name does not say.
+enum class MeshFileFormat { kVtp, kStl };
+MeshFileFormat OutputFormat(const std::string& path, const std::string& option, bool stl_too);
+
 // Writes `text` to `path` atomically (temporary file in the same folder, then rename).
 void WriteFileAtomically(const std::string& path, const std::string& text);
 
