@@ -543,7 +543,64 @@ def blunt_bodies(hypan, out, tmp, md):
     for m in CAP_MACH:
         md.append(f"| {m:g} | " + " | ".join(f"{caps[rn][m]['CN_alpha']:.4f}" for rn in CAP_RADII) + " |")
     md.append("")
+    closed_sphere(hypan, tmp, md)
     return worst
+
+
+SPHERE_MESH = (40, 48)  # rings from the front to the rear point, and around
+SPHERE_MACH = (1.5, 2.0, 4.0, 6.0, 10.0, 20.0)
+
+
+def karr_sphere_drag(mach):
+    """Karr's fit to ballistic-range sphere drag (NASA CR-2765, quoted in docs/blunt-bodies.md)."""
+    return 0.92 + 0.166 / mach - 0.366 / mach ** 2
+
+
+def closed_sphere(hypan, tmp, md):
+    """A closed sphere STL (no base) with the defaults: its lee is Newtonian shadow. Drag against
+    Karr's fit, reported, not guarded here (the C++ test guards its band)."""
+    rings, around = SPHERE_MESH
+
+    def point(i, j):
+        t, f = math.pi * i / rings, 2 * math.pi * j / around
+        return (1 - math.cos(t), math.sin(t) * math.cos(f), math.sin(t) * math.sin(f))
+    facets = []
+    for i in range(rings):
+        for j in range(around):
+            a, b, c, e = point(i, j), point(i + 1, j), point(i + 1, j + 1), point(i, j + 1)
+            if i > 0:
+                facets.append((a, e, b))
+            if i < rings - 1:
+                facets.append((e, c, b))
+    stl = Path(tmp) / "sphere.stl"
+    stl.write_text("solid sphere\n" + "".join(
+        " facet normal 0 0 0\n  outer loop\n" + "".join(f"   vertex {x!r} {y!r} {z!r}\n" for x, y, z in t) +
+        "  endloop\n endfacet\n" for t in facets) + "endsolid sphere\n")
+    runs = []
+    for method in ("", "[method]\nplanar_quads = false\n"):  # the default discretisation, and a strength per triangle
+        job = Path(tmp) / "sphere.toml"
+        job.write_text(f'[body]\nkind = "mesh"\nfile = "{stl}"\n[flow]\n'
+                       f'mach = [{", ".join(repr(m) for m in SPHERE_MACH)}]\n'
+                       f'[reference]\narea = {math.pi!r}\nlength = 2.0\n' + method)
+        runs.append({c["mach"]: c for c in run_job(hypan, job)["cases"]})
+    md += [f"A closed sphere (an STL of {rings} x {around} latitude-longitude rings, no base; S_ref = pi r^2) with the "
+           "defaults: its lee faces downstream beyond the Mach angle and is Newtonian shadow (docs/blunt-bodies.md, "
+           "\"The lee of a closed body\"). Drag at alpha 0 against Karr's fit to ballistic-range data "
+           "(NASA CR-2765; **independent**, second-hand as docs/blunt-bodies.md says), reported, not guarded here "
+           "(`BluntFaces.ClosedSphereSolvesWithItsLeeInTheNewtonianShadow` guards the band at M >= 4). The shoulder "
+           "between the detachment angle and the equator takes tangent-cone pressures, above Newtonian; at M 1.5-2 the "
+           "linear lee reaches the vacuum limit where the real lee is a separated wake. The last column solves the same "
+           "mesh with a strength per triangle (`planar_quads = false`): where the two differ, the lee's linear "
+           "solution depends on the discretisation, and the drag there is not to be trusted:", "",
+           "| M | CD hypan | Karr's fit | deviation | CD, a strength per triangle |", "|---|---|---|---|---|"]
+    for m in SPHERE_MACH:
+        c, t = runs[0][m], runs[1][m]
+        if c["status"] != "ok" or t["status"] != "ok":
+            md.append(f"| {m:g} | failed: {(c['message'] or t['message'])[:60]} | | | |")
+            continue
+        md.append(f"| {m:g} | {c['CD']:.4f} | {karr_sphere_drag(m):.4f} | {pct(c['CD'], karr_sphere_drag(m)):+.1f} % | "
+                  f"{t['CD']:.4f} |")
+    md.append("")
 
 
 def main():

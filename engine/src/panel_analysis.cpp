@@ -65,8 +65,11 @@ MachPoint::MachPoint(const PanelAnalysis& analysis, double mach)
   const auto count = std::count(newtonian_.begin(), newtonian_.end(), 1);
   if (count == 0) newtonian_.clear();
   base_options_.newtonian = newtonian_;
+  // The lee of a blunt body (and any panel facing downstream beyond the Mach angle) in the same
+  // model's shadow, Cp = 0, instead of failing the case.
+  base_options_.newtonian_shadow = blunt != BluntFaceModel::kNone;
+  if (base_options_.newtonian_shadow) base_options_.newtonian_cp_max = NewtonianCpMax(blunt, mach, base_options_.gamma);
   if (count > 0) {
-    base_options_.newtonian_cp_max = NewtonianCpMax(blunt, mach, base_options_.gamma);
     choices_.push_back({"blunt_faces", BluntFaceModelName(blunt),
                         fmt::format("{} panels face the stream beyond the cone detachment half-angle {:.1f} deg at "
                                     "M = {}: Newtonian, Cp_max = {:.4f}",
@@ -96,6 +99,24 @@ MachPoint::MachPoint(const PanelAnalysis& analysis, double mach)
     warning_ = unified_->warning;
   }
   model_ = std::make_unique<SteadyLinearModel>(panels, solve_mach, options);
+  if (const std::size_t shadow = model_->statistics().shadow_panels; shadow > 0) {
+    newtonian_ = model_->options().newtonian;  // the blunt faces and the shadow
+    const std::string text = fmt::format(
+        "{} panels face downstream beyond the Mach angle at their Mach number: Newtonian shadow (Cp = 0 while "
+        "they face away from the stream)",
+        shadow);
+    const auto it =
+        std::find_if(choices_.begin(), choices_.end(), [](const AutomaticChoice& c) { return c.key == "blunt_faces"; });
+    if (it != choices_.end())
+      it->reason += "; " + text;
+    else
+      choices_.push_back({"blunt_faces", BluntFaceModelName(blunt), text});
+    // Said with the row: the shadow stands in for a lee the method cannot hold (docs/blunt-bodies.md).
+    warning_ += fmt::format(
+        "{}{} panels in the Newtonian shadow (Cp = 0): the lee's separated flow is not modelled, so the drag of a "
+        "rounded aft end is approximate",
+        warning_.empty() ? "" : "; ", shadow);
+  }
   f0_ = model_->SolveDirection(FlowDirectionOf(0, 0).In(spec.axes), 0, 0);
   const LoadReference& ref = analysis.reference();
   BodyLoads la = IntegrateLoads(analysis.body(), f0_.cp_alpha, ref, analysis.included_components());

@@ -1174,6 +1174,42 @@ class Cli(unittest.TestCase):
             self.assertAlmostEqual(a["CN_alpha"] / b["CN_alpha"], 1, delta=0.02, msg=a["mach"])
             self.assertAlmostEqual(a["xcp"], b["xcp"], delta=0.02, msg=a["mach"])
 
+    def test_closed_sphere_runs_with_its_lee_in_the_newtonian_shadow(self):
+        # A closed sphere (STL, no base): its lee faces downstream beyond the Mach angle, which no
+        # linear solution holds. With the defaults it is Newtonian shadow, every case solves (steady
+        # and harmonic), and the row says the lee is not modelled.
+        rings, around = 16, 24
+
+        def point(i, j):
+            t, f = math.pi * i / rings, 2 * math.pi * j / around
+            return (1 - math.cos(t), math.sin(t) * math.cos(f), math.sin(t) * math.sin(f))
+        facets = []
+        for i in range(rings):
+            for j in range(around):
+                a, b, c, e = point(i, j), point(i + 1, j), point(i + 1, j + 1), point(i, j + 1)
+                if i > 0:
+                    facets.append((a, e, b))
+                if i < rings - 1:
+                    facets.append((e, c, b))
+        with tempfile.TemporaryDirectory() as d:
+            stl = Path(d) / "sphere.stl"
+            stl.write_text("solid sphere\n" + "".join(
+                " facet normal 0 0 0\n  outer loop\n" + "".join(f"   vertex {x!r} {y!r} {z!r}\n" for x, y, z in t) +
+                "  endloop\n endfacet\n" for t in facets) + "endsolid sphere\n")
+            job = Path(d) / "job.toml"
+            job.write_text(f'[body]\nkind = "mesh"\nfile = "{stl}"\n[flow]\nmach = [1.5, 6, 20]\nk = [0, 0.1]\n'
+                           f'[reference]\narea = {math.pi!r}\nlength = 2\nmoment_center = [1, 0, 0]\n'
+                           '[motion]\nrigid = ["pitch", "plunge"]\n')
+            p = run("run", str(job), "--json")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            out = json.loads(p.stdout)
+            self.assertTrue(all(c["status"] == "ok" for c in out["cases"]), out["cases"])
+            for row in out["derivatives"]:
+                self.assertEqual(row["status"], "ok", row)
+                self.assertIn("Newtonian shadow", row["message"])
+                self.assertIn("shadow", row["method_reasons"]["blunt_faces"])
+                self.assertTrue(math.isfinite(row["Cmq_plus_Cmalphadot"]))
+
     def test_tangent_ogive_shorter_than_its_radius_is_refused(self):
         for kind, extra in [("ogive-cylinder", ""), ("bent-nose", "nose_deflection_deg = 2\n"),
                             ("blunted-ogive", "nose_radius = 0.05\n")]:

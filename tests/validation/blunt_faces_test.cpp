@@ -1,10 +1,13 @@
 // Blunt faces: the stagnation pressure, the Newtonian panels' steady and harmonic pressures, and
 // the sphere's drag against published measurements (docs/blunt-bodies.md).
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include <gtest/gtest.h>
 
+#include "hypan/engine/core/errors.h"
 #include "hypan/engine/gas/perfect_gas.h"
 #include "hypan/engine/gas/taylor_maccoll.h"
 #include "hypan/engine/geometry/bodies.h"
@@ -16,6 +19,7 @@
 #include "hypan/engine/panel/steady_linear.h"
 #include "hypan/engine/panel/unsteady_linear.h"
 #include "hypan/engine/panel/unsteady_loads.h"
+#include "hypan/engine/panel_analysis.h"
 #include "support/test_bodies.h"
 
 namespace hypan::engine {
@@ -82,6 +86,50 @@ TEST(BluntFaces, SphereDragMatchesMeasurementsAtHypersonicSpeeds) {
     const double cd = IntegrateLoads(p, cp, ref, all).CA;
     EXPECT_NEAR(cd, cp_max / 2, 2e-3 * cp_max) << "M " << M << ": the quadrature of cos² on the hemisphere";
     EXPECT_NEAR(cd / (0.92 + 0.166 / M - 0.366 / (M * M)), 1.0, 0.05) << "M " << M;
+  }
+}
+
+// A closed sphere with the defaults (the unified model, modified Newtonian blunt faces): its lee
+// faces downstream beyond the Mach angle, which no linear solution holds, so it is Newtonian
+// shadow and every case solves, steady and harmonic, M 1.5-20. The drag is guarded at the band
+// measured in docs/blunt-bodies.md against Karr's fit (+10 to +17 % at M 4-20: the shoulder
+// between the detachment angle and the equator takes tangent-cone pressures, above Newtonian).
+TEST(BluntFaces, ClosedSphereSolvesWithItsLeeInTheNewtonianShadow) {
+  const Panels p = Sphere(24, 32);
+  AnalysisSpec spec;
+  spec.harmonic = true;
+  const PanelAnalysis a(p, {std::numbers::pi, 2.0, Eigen::Vector3d(1, 0, 0)}, spec, {PitchMotion(p, 1.0, 2.0)});
+  for (double M : {1.5, 3.0, 6.0, 10.0, 20.0}) {
+    const MachPoint point = a.At(M);
+    EXPECT_GT(point.model().statistics().shadow_panels, 0u) << M;
+    EXPECT_GT(point.model().statistics().active_panels, 0u) << M;
+    const auto blunt = std::find_if(point.choices().begin(), point.choices().end(),
+                                    [](const AutomaticChoice& c) { return c.key == "blunt_faces"; });
+    ASSERT_NE(blunt, point.choices().end());
+    EXPECT_NE(blunt->reason.find("shadow"), std::string::npos) << blunt->reason;
+    const SteadyCase c = point.Solve(0, 0);
+    const HarmonicPoint h = point.Harmonic(0.1);
+    const MotionCaseLoads ml = h.Loads(c);
+    for (std::size_t i = 0; i < p.count; ++i) {
+      ASSERT_TRUE(std::isfinite(c.flow.cp[i]) && std::isfinite(std::abs(ml.cp[0][i]))) << "panel " << i << " M " << M;
+      if (p.normal[0][i] > 0.95) {  // the lee cap: superinclined at every Mach number here
+        EXPECT_EQ(c.flow.cp[i], 0.0) << "panel " << i << " M " << M;
+        EXPECT_EQ(std::abs(ml.cp[0][i]), 0.0) << "panel " << i << " M " << M;
+      }
+    }
+    EXPECT_NEAR(c.loads.CN, 0, 1e-12) << M;
+    if (M >= 4) {
+      EXPECT_NEAR(c.loads.CA / (0.92 + 0.166 / M - 0.366 / (M * M)), 1.13, 0.07) << "M " << M;
+    }
+  }
+  // Without the blunt-face model the lee fails the case, naming what admits it.
+  spec.blunt_faces = BluntFaceModel::kNone;
+  const PanelAnalysis none(p, {std::numbers::pi, 2.0, Eigen::Vector3d(1, 0, 0)}, spec, {PitchMotion(p, 1.0, 2.0)});
+  try {
+    (void)none.At(6.0);
+    ADD_FAILURE() << "the lee of a sphere is superinclined";
+  } catch (const SuperinclinedError& e) {
+    EXPECT_NE(std::string(e.what()).find("blunt_faces"), std::string::npos) << e.what();
   }
 }
 

@@ -61,6 +61,7 @@ double ReferenceConeDamping(double mach, double sigma, const SteadyLinearOptions
   SteadyLinearOptions o = chain;
   o.correction = {};
   o.newtonian.clear();  // the body's blunt-face flags are not the reference cone's
+  o.newtonian_shadow = false;
   const SteadyLinearModel steady(p, mach, o);
   UnsteadyLinearModel model(steady, kRateK, 1.0, unsteady);
   const std::size_t pitch = model.AddMotion(PitchMotion(p, 0.0, 1.0));
@@ -131,9 +132,9 @@ UnifiedSetup PrepareUnified(const Panels& p, double mach, double ref_length, con
   }
   const double me = s.equivalent.mach;
   auto mach_of = [&](std::size_t i) { return panel_mach.empty() ? me : panel_mach[i]; };
-  s.margin = 1;
+  s.margin = 1;  // over the panels the model will solve: not those it takes as Newtonian shadow
   for (std::size_t i = 0; i < p.count; ++i)
-    if (active[i])
+    if (active[i] && !(base.newtonian_shadow && p.normal[0][i] > 0 && SuperinclinedAt(p.normal[0][i], mach_of(i))))
       s.margin =
           std::min(s.margin, SuperinclinationMargin(mach_of(i), std::asin(std::min(1.0, std::abs(p.normal[0][i])))));
 

@@ -155,6 +155,27 @@ void SteadyLinearModel::ValidateOptions() {
     throw InputError("mesh", "no panel carries singularities (all are passive)");
 }
 
+bool SuperinclinedAt(double n_x, double mach) { return 1 - mach * mach * n_x * n_x <= kMinInclinationMargin; }
+
+void SteadyLinearModel::MarkShadowPanels() {
+  const Panels& p = *panels_;
+  const std::size_t n = p.count;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!active_[i] || !(p.normal[0][i] > 0) || !SuperinclinedAt(p.normal[0][i], PanelMach(i))) continue;
+    if (options_.newtonian.empty()) options_.newtonian.assign(n, 0);
+    options_.newtonian[i] = 1;
+    active_[i] = 0;
+    ++count;
+  }
+  if (count == 0) return;
+  if (!(options_.newtonian_cp_max > 0 && std::isfinite(options_.newtonian_cp_max)))
+    throw InputError("newtonian", "Newtonian shadow panels need a stagnation pressure coefficient > 0");
+  stats_.shadow_panels = count;
+  stats_.newtonian_panels += count;
+  stats_.active_panels -= count;
+}
+
 void SteadyLinearModel::CheckSubinclined() {
   const Panels& p = *panels_;
   const SteadyLinearOptions& options = options_;
@@ -162,6 +183,7 @@ void SteadyLinearModel::CheckSubinclined() {
   // Superinclination: report the steepest active panel and where the geometry becomes admissible.
   if (!options.panel_mach.empty() && options.panel_mach.size() != n)
     throw InputError("panel_mach", fmt::format("{} Mach numbers for {} panels", options.panel_mach.size(), n));
+  if (options.newtonian_shadow) MarkShadowPanels();
   dod_mach_ = mach_;  // the widest cone of the sources: the domain of dependence
   for (std::size_t i = 0; i < options.panel_mach.size(); ++i)
     if (active_[i]) {
@@ -172,9 +194,7 @@ void SteadyLinearModel::CheckSubinclined() {
   std::size_t bad = 0, worst = n;
   for (std::size_t i = 0; i < n; ++i) {
     if (!active_[i]) continue;
-    const double m2 = PanelMach(i) * PanelMach(i);
-    const double q = 1 - m2 * p.normal[0][i] * p.normal[0][i];
-    if (q <= kMinInclinationMargin) {
+    if (SuperinclinedAt(p.normal[0][i], PanelMach(i))) {
       ++bad;
       if (worst == n || std::abs(p.normal[0][i]) > std::abs(p.normal[0][worst])) worst = i;
     }
@@ -186,7 +206,8 @@ void SteadyLinearModel::CheckSubinclined() {
     const std::string hint =
         p.normal[0][worst] > 0
             ? "; it faces downstream: a base must be the component 'base' (an STL solid named base, or the "
-              "rear-facing end of a closed mesh), a rearward step is outside the method"
+              "rear-facing end of a closed mesh), and blunt_faces = \"modified-newtonian\" (the default) takes "
+              "such a panel as Newtonian shadow"
         : options.newtonian.empty() ? "; the unified model (the default) and blunt_faces = \"modified-newtonian\" "
                                       "(the default) admit it"
                                     : "; the unified model (the default) admits it";

@@ -157,7 +157,8 @@ class MachPoint {
   // The unified model's equivalent Mach number, margin and panel counts (empty for linear).
   const std::optional<UnifiedSetup>& unified() const { return unified_; }
   const std::string& warning() const { return warning_; }            // the unified set-up's (or empty)
-  const std::vector<char>& newtonian() const { return newtonian_; }  // blunt-face panels (empty: none)
+  // The Newtonian panels: blunt faces and the shadow (SteadyLinearOptions::newtonian_shadow); empty: none.
+  const std::vector<char>& newtonian() const { return newtonian_; }
   // Per radian about the moment centre; xcp from the apex over L_ref.
   double CN_alpha() const { return CN_alpha_; }
   double Cm_alpha() const { return Cm_alpha_; }

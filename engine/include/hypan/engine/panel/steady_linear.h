@@ -71,6 +71,12 @@ struct SteadyLinearOptions {
   // in the harmonic motions (docs/blunt-bodies.md).
   std::vector<char> newtonian;
   double newtonian_cp_max = 0;
+  // Active panels facing downstream and superinclined or Mach-inclined at their Mach number (the
+  // lee of a sphere or a capsule, a boat-tail steeper than the Mach angle) join the Newtonian
+  // panels, in its shadow (Cp = 0 while they face away from the stream), instead of failing the
+  // case. Needs newtonian_cp_max > 0 (a panel that turns into the stream at incidence takes the
+  // Newtonian pressure). Off: such a panel fails the case, as the linear method alone must.
+  bool newtonian_shadow = false;
   // Memory limit [bytes] of a model's influence pairs, estimated before they are stored
   // (EstimateInfluencePairs); over it the constructors throw ResourceLimitError. 0: no limit.
   double memory_limit_bytes = 0;
@@ -88,9 +94,14 @@ struct SteadySurfaceFlow {
 struct SteadyLinearStatistics {
   std::size_t panels = 0, active_panels = 0, nonzeros = 0, evaluations = 0;
   std::size_t quad_pairs = 0;        // planar quads whose triangles share one strength
-  std::size_t newtonian_panels = 0;  // blunt-face panels with the Newtonian pressure
+  std::size_t newtonian_panels = 0;  // blunt-face panels with the Newtonian pressure, shadow ones included
+  std::size_t shadow_panels = 0;     // of those, the downstream-facing ones (newtonian_shadow)
   BlockStatistics blocks;
 };
+
+// Whether a panel of normal x-component n_x is superinclined or Mach-inclined at `mach`, the
+// models' own test (1 - M² n_x² within 1e-8 of 0 or below): no linear solution holds it.
+bool SuperinclinedAt(double n_x, double mach);
 
 // 1 for the panels carrying singularities: those outside the `passive` components.
 std::vector<char> ActiveFlags(const Panels& panels, const std::vector<std::string>& passive);
@@ -140,6 +151,9 @@ class SteadyLinearModel {
   // solved (streamed) with their velocities; the correction's zero-incidence term.
   void ValidateOptions();
   void CheckSubinclined();
+  // newtonian_shadow: the downstream-facing panels superinclined at their Mach number become
+  // Newtonian (options_.newtonian) and inactive.
+  void MarkShadowPanels();
   void SolveBasisProblems();
   void PrepareCorrection();
 
