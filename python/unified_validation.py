@@ -36,6 +36,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import axisymmetric_euler  # noqa: E402
+from sphere_stl import write_sphere_stl  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -560,22 +561,8 @@ def closed_sphere(hypan, tmp, md):
     """A closed sphere STL (no base) with the defaults: its lee is Newtonian shadow. Drag against
     Karr's fit, reported, not guarded here (the C++ test guards its band)."""
     rings, around = SPHERE_MESH
-
-    def point(i, j):
-        t, f = math.pi * i / rings, 2 * math.pi * j / around
-        return (1 - math.cos(t), math.sin(t) * math.cos(f), math.sin(t) * math.sin(f))
-    facets = []
-    for i in range(rings):
-        for j in range(around):
-            a, b, c, e = point(i, j), point(i + 1, j), point(i + 1, j + 1), point(i, j + 1)
-            if i > 0:
-                facets.append((a, e, b))
-            if i < rings - 1:
-                facets.append((e, c, b))
     stl = Path(tmp) / "sphere.stl"
-    stl.write_text("solid sphere\n" + "".join(
-        " facet normal 0 0 0\n  outer loop\n" + "".join(f"   vertex {x!r} {y!r} {z!r}\n" for x, y, z in t) +
-        "  endloop\n endfacet\n" for t in facets) + "endsolid sphere\n")
+    write_sphere_stl(stl, rings, around)
     runs = []
     for method in ("", "[method]\nplanar_quads = false\n"):  # the default discretisation, and a strength per triangle
         job = Path(tmp) / "sphere.toml"

@@ -1178,24 +1178,11 @@ class Cli(unittest.TestCase):
         # A closed sphere (STL, no base): its lee faces downstream beyond the Mach angle, which no
         # linear solution holds. With the defaults it is Newtonian shadow, every case solves (steady
         # and harmonic), and the row says the lee is not modelled.
-        rings, around = 16, 24
-
-        def point(i, j):
-            t, f = math.pi * i / rings, 2 * math.pi * j / around
-            return (1 - math.cos(t), math.sin(t) * math.cos(f), math.sin(t) * math.sin(f))
-        facets = []
-        for i in range(rings):
-            for j in range(around):
-                a, b, c, e = point(i, j), point(i + 1, j), point(i + 1, j + 1), point(i, j + 1)
-                if i > 0:
-                    facets.append((a, e, b))
-                if i < rings - 1:
-                    facets.append((e, c, b))
+        sys.path.insert(0, str(SOURCE / "python"))
+        from sphere_stl import write_sphere_stl
         with tempfile.TemporaryDirectory() as d:
             stl = Path(d) / "sphere.stl"
-            stl.write_text("solid sphere\n" + "".join(
-                " facet normal 0 0 0\n  outer loop\n" + "".join(f"   vertex {x!r} {y!r} {z!r}\n" for x, y, z in t) +
-                "  endloop\n endfacet\n" for t in facets) + "endsolid sphere\n")
+            write_sphere_stl(stl, 16, 24)
             job = Path(d) / "job.toml"
             job.write_text(f'[body]\nkind = "mesh"\nfile = "{stl}"\n[flow]\nmach = [1.5, 6, 20]\nk = [0, 0.1]\n'
                            f'[reference]\narea = {math.pi!r}\nlength = 2\nmoment_center = [1, 0, 0]\n'
