@@ -12,6 +12,7 @@
 #   panel_analysis.h  the analysis API that runs them for one body
 add_library(hypan_engine STATIC
   src/core/flow_axes.cpp
+  src/core/large_block_cache.cpp
   src/gas/perfect_gas.cpp
   src/gas/taylor_maccoll.cpp
   src/cone/cone_incidence.cpp

@@ -30,6 +30,7 @@ hypan_add_gtest(engine_unit_tests unit
   unit/mesh_io_test.cpp
   unit/panels_test.cpp
   unit/planar_quads_test.cpp
+  unit/large_array_test.cpp
   unit/shock_expansion_test.cpp
   unit/mesh_checks_test.cpp
   unit/loads_test.cpp

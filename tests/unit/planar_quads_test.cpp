@@ -119,6 +119,64 @@ TEST(PlanarQuads, TiedSolveIsTheAveragedReducedSystem) {
   for (int c = 0; c < 2; ++c) EXPECT_NEAR(u.col(0).dot(rhs.col(c)), y.col(0).dot(sigma.col(c)), 1e-12);
 }
 
+// The tied rows entry by entry against the definition written out densely, on a pattern of a few
+// thousand rows (the rows are tied in parallel) with pairs of adjacent triangles (their leads keep
+// a row's columns ascending) and of scattered ones (they do not).
+TEST(PlanarQuads, TiedRowsAreTheWeightedSumsByLeadColumn) {
+  const std::size_t n = 3000;
+  SparseRows a;
+  a.n = n;
+  for (std::size_t i = 0; i < n; ++i) {
+    // Banded: most rows see no scattered pair.
+    for (std::size_t j = i > 400 ? i - 400 : 0; j < std::min(n, i + 50); ++j)
+      if (j == i || testing_support::HashValue(i, j, 3) > 0.2) a.cols.push_back(static_cast<int>(j));
+    a.offsets.push_back(a.cols.size());
+  }
+  a.values.resize(a.cols.size());
+  for (std::size_t e = 0; e < a.cols.size(); ++e) a.values[e] = testing_support::HashValue(e, 1, 2);
+  PlanarQuads q;
+  q.partner.assign(n, -1);
+  q.lead_weight.assign(n, 1.0);
+  const auto pair = [&](int i, int j, double w) {
+    q.partner[static_cast<std::size_t>(i)] = j;
+    q.partner[static_cast<std::size_t>(j)] = i;
+    q.lead_weight[static_cast<std::size_t>(i)] = w;
+    q.lead_weight[static_cast<std::size_t>(j)] = 1 - w;
+    ++q.pairs;
+  };
+  for (int i = 0; i + 1 < 2000; i += 2) pair(i, i + 1, 0.25 + 0.5 * testing_support::HashValue(i, 0, 4));
+  for (int i = 2000; i < 2500; ++i) pair(i, i + 500, 0.4);
+  const SparseRows t = TieRows(a, q);
+  ASSERT_EQ(t.offsets.size(), n + 1);
+  const Eigen::MatrixXd A = ToDense(a);
+  for (std::size_t i = 0; i < n; ++i) {
+    const int j = q.partner[i];
+    std::vector<int> cols;
+    std::vector<double> values;
+    if (j >= 0 && j < static_cast<int>(i)) {
+      cols = {j, static_cast<int>(i)};
+      values = {-1.0, 1.0};
+    } else {
+      Eigen::RowVectorXd row = q.lead_weight[i] * A.row(static_cast<Eigen::Index>(i));
+      if (j >= 0) row += q.lead_weight[static_cast<std::size_t>(j)] * A.row(j);
+      Eigen::RowVectorXd merged = Eigen::RowVectorXd::Zero(static_cast<Eigen::Index>(n));
+      std::vector<char> present(n, 0);
+      for (std::size_t r : {i, static_cast<std::size_t>(j >= 0 ? j : static_cast<int>(i))})
+        for (const int c : a.ColsOf(r)) present[static_cast<std::size_t>(q.Lead(static_cast<std::size_t>(c)))] = 1;
+      for (std::size_t c = 0; c < n; ++c) merged(q.Lead(c)) += row(static_cast<Eigen::Index>(c));
+      for (std::size_t c = 0; c < n; ++c)
+        if (present[c]) {
+          cols.push_back(static_cast<int>(c));
+          values.push_back(merged(static_cast<Eigen::Index>(c)));
+        }
+    }
+    const auto tc = t.ColsOf(i);
+    const auto tv = t.ValuesOf(i);
+    ASSERT_EQ(std::vector<int>(tc.begin(), tc.end()), cols) << "row " << i;
+    for (std::size_t e = 0; e < cols.size(); ++e) EXPECT_NEAR(tv[e], values[e], 1e-14) << "row " << i;
+  }
+}
+
 TEST(PlanarQuads, NoPairsLeaveTheSystemAlone) {
   SparseRows a;
   a.n = 2;

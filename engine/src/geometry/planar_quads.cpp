@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <complex>
+#include <numeric>
+
+#include "geometry/tied_rows.h"
 
 namespace hypan::engine {
 namespace {
@@ -67,14 +70,10 @@ SparseRowsT<Scalar> TieRows(const SparseRowsT<Scalar>& a, const PlanarQuads& qua
   if (quads.empty()) return a;
   SparseRowsT<Scalar> out;
   out.n = a.n;
-  out.cols.reserve(a.cols.size());
-  out.values.reserve(a.values.size());
-  RowTie<Scalar> tie(quads, a.n);
+  std::vector<int> rows(a.n);
+  std::iota(rows.begin(), rows.end(), 0);
   const auto row_of = [&](std::size_t r) { return std::pair{a.ColsOf(r), a.ValuesOf(r)}; };
-  for (std::size_t i = 0; i < a.n; ++i) {
-    tie.Append(i, row_of, out.cols, out.values);
-    out.offsets.push_back(out.cols.size());
-  }
+  AppendTiedRows<Scalar>(quads, a.n, rows, row_of, out.cols, out.values, out.offsets);
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <Eigen/Dense>
 
+#include "geometry/tied_rows.h"
 #include "hypan/engine/core/errors.h"
 #include "hypan/engine/hypersonic/blunt_faces.h"
 #include "panel/influence_assembly.h"
@@ -28,7 +29,7 @@ constexpr std::size_t kStreamedChunkEntries = std::size_t{1} << 21;
 class StreamedChunk {
  public:
   StreamedChunk(const SteadyInfluenceRows& influence, const PlanarQuads& quads)
-      : influence_(influence), quads_(quads), tie_(quads, influence.pattern().n), at_(influence.pattern().n, 0) {}
+      : influence_(influence), quads_(quads), at_(influence.pattern().n, 0) {}
 
   // The chunk's tied rows; returns the kernel calls made.
   std::size_t Fill(BlockTriangularSolver::RowChunk& chunk) {
@@ -57,10 +58,7 @@ class StreamedChunk {
       const auto cols = pattern.ColsOf(r);
       return std::pair{cols, std::span<const double>(normalwash_.data() + at_[r], cols.size())};
     };
-    for (const int r : chunk.rows) {
-      tie_.Append(static_cast<std::size_t>(r), row_of, chunk.cols, chunk.values);
-      chunk.offsets.push_back(chunk.cols.size());
-    }
+    AppendTiedRows<double>(quads_, pattern.n, chunk.rows, row_of, chunk.cols, chunk.values, chunk.offsets);
     return evaluations;
   }
 
@@ -86,7 +84,6 @@ class StreamedChunk {
  private:
   const SteadyInfluenceRows& influence_;
   const PlanarQuads& quads_;
-  RowTie<double> tie_;
   std::vector<int> untied_;
   std::vector<std::size_t> starts_, at_;  // by untied row: its first entry in the chunk's arrays
   LargeVector<double> normalwash_, tangent1_, tangent2_;

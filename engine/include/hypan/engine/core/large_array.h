@@ -7,19 +7,32 @@
 // OpenMP threads that fill an array touch its pages first and the kernel's zeroing of fresh pages
 // runs on every core, not in the thread that allocates. Whoever resizes must write every element;
 // assign(n, value) still initialises.
+//
+// Freed blocks are kept for reuse by a later request of the same size (large_block_cache.cpp):
+// a sweep's cases, and the harmonic models of one Mach number, allocate the same arrays again, and
+// on the development VM faulting fresh pages costs more than filling them (400 MB: 30-550 ms of
+// kernel zeroing against 11-16 ms to write them once mapped).
 #include <cstddef>
-#include <cstdlib>
 #include <memory>
-#include <new>
 #include <type_traits>
 #include <utility>
 #include <vector>
 
-#if defined(__linux__)
-#include <sys/mman.h>
-#endif
-
 namespace hypan::engine {
+
+// A block of `bytes` (a multiple of 2 MiB), huge-page advised: a kept block of exactly that size,
+// else a fresh one, for which as many kept bytes are given back to the system, the oldest first
+// (whole blocks, or the tail pages of one), so the kept and the live blocks together never exceed
+// the most the live ones have held. Throws std::bad_alloc.
+void* AllocateLargeBlock(std::size_t bytes);
+// Keeps the block for reuse, the oldest kept bytes given back to hold at most
+// kLargeBlockCacheBytes; a larger block is freed.
+void ReleaseLargeBlock(void* block, std::size_t bytes) noexcept;
+// Returns every kept block to the system.
+void TrimLargeBlockCache() noexcept;
+// The bytes kept now.
+std::size_t KeptLargeBlockBytes() noexcept;
+inline constexpr std::size_t kLargeBlockCacheBytes = std::size_t{512} << 20;
 
 template <class T>
 struct HugePageAllocator {
@@ -33,19 +46,14 @@ struct HugePageAllocator {
   T* allocate(std::size_t n) {
     const std::size_t bytes = n * sizeof(T);
     if (bytes < kThreshold) return std::allocator<T>().allocate(n);
-    const std::size_t rounded = (bytes + kAlign - 1) / kAlign * kAlign;
-    void* p = std::aligned_alloc(kAlign, rounded);
-    if (!p) throw std::bad_alloc();
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-    madvise(p, rounded, MADV_HUGEPAGE);  // advisory: ignored where unsupported
-#endif
-    return static_cast<T*>(p);
+    return static_cast<T*>(AllocateLargeBlock(Rounded(bytes)));
   }
   void deallocate(T* p, std::size_t n) noexcept {
-    if (n * sizeof(T) < kThreshold)
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes < kThreshold)
       std::allocator<T>().deallocate(p, n);
     else
-      std::free(p);
+      ReleaseLargeBlock(p, Rounded(bytes));
   }
   template <class U>
   void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
@@ -60,6 +68,9 @@ struct HugePageAllocator {
   bool operator==(const HugePageAllocator<U>&) const noexcept {
     return true;
   }
+
+ private:
+  static std::size_t Rounded(std::size_t bytes) { return (bytes + kAlign - 1) / kAlign * kAlign; }
 };
 
 template <class T>

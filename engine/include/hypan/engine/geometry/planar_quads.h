@@ -77,40 +77,74 @@ struct TiedPatternGraph {
 };
 
 // The tied matrix one row at a time, from untied rows that `row_of(r)` returns as (columns,
-// values): TieRows, and the steady model's streamed solve, which holds only a chunk's rows.
+// values), columns ascending: TieRows, and the steady model's streamed solve, which holds only a
+// chunk's rows (both through AppendTiedRows, engine/src/geometry/tied_rows.h). One per thread:
+// it keeps a dense accumulator.
 template <class Scalar>
 class RowTie {
  public:
   RowTie(const PlanarQuads& quads, std::size_t n) : quads_(quads), acc_(n, Scalar(0)), seen_(n, 0) {}
 
-  // Appends tied row i to `cols` and `values`.
-  template <class RowOf, class Cols, class Values>
-  void Append(std::size_t i, RowOf&& row_of, Cols& cols, Values& values) {
+  // The number of entries of tied row i.
+  template <class RowOf>
+  std::size_t Length(std::size_t i, RowOf&& row_of) {
+    if (IsTie(i)) return 2;
     const int j = quads_.partner.empty() ? -1 : quads_.partner[i];
-    if (j >= 0 && j < static_cast<int>(i)) {  // the tie σ_i - σ_j = 0
-      cols.push_back(j);
-      cols.push_back(static_cast<int>(i));
-      values.push_back(Scalar(-1));
-      values.push_back(Scalar(1));
+    touched_.clear();
+    Gather<false>(row_of(i), 1.0);
+    if (j >= 0) Gather<false>(row_of(static_cast<std::size_t>(j)), 1.0);
+    for (int c : touched_) seen_[static_cast<std::size_t>(c)] = 0;
+    return touched_.size();
+  }
+
+  // Writes tied row i's Length(i, row_of) entries to cols and values.
+  template <class RowOf>
+  void Write(std::size_t i, RowOf&& row_of, int* cols, Scalar* values) {
+    if (IsTie(i)) {  // the tie σ_i - σ_j = 0
+      cols[0] = quads_.partner[i];
+      cols[1] = static_cast<int>(i);
+      values[0] = Scalar(-1);
+      values[1] = Scalar(1);
       return;
     }
-    touched_.clear();
-    Gather(row_of(i), j < 0 ? 1.0 : quads_.lead_weight[i]);
-    if (j >= 0) Gather(row_of(static_cast<std::size_t>(j)), quads_.lead_weight[static_cast<std::size_t>(j)]);
-    std::sort(touched_.begin(), touched_.end());
-    for (int c : touched_) {
-      const auto cc = static_cast<std::size_t>(c);
-      cols.push_back(c);
-      values.push_back(acc_[cc]);
-      acc_[cc] = Scalar(0);
-      seen_[cc] = 0;
+    Collect(i, row_of);
+    for (std::size_t e = 0; e < touched_.size(); ++e) {
+      const auto c = static_cast<std::size_t>(touched_[e]);
+      cols[e] = touched_[e];
+      values[e] = acc_[c];
+      Clear(c);
     }
   }
 
  private:
+  bool IsTie(std::size_t i) const {
+    const int j = quads_.partner.empty() ? -1 : quads_.partner[i];
+    return j >= 0 && j < static_cast<int>(i);
+  }
+  // Row i's entries, and its partner's, summed by lead column into acc_ (weighted by area), and
+  // the lead columns touched, ascending, in touched_. The leads of an ascending row are ascending
+  // wherever each quad's triangles are numbered next to each other (meshes from MakePanels), so
+  // the two rows' runs are merged, and sorted only where they are not.
+  template <class RowOf>
+  void Collect(std::size_t i, RowOf& row_of) {
+    const int j = quads_.partner.empty() ? -1 : quads_.partner[i];
+    touched_.clear();
+    Gather(row_of(i), j < 0 ? 1.0 : quads_.lead_weight[i]);
+    const auto own = static_cast<std::ptrdiff_t>(touched_.size());
+    if (j >= 0) Gather(row_of(static_cast<std::size_t>(j)), quads_.lead_weight[static_cast<std::size_t>(j)]);
+    const auto mid = touched_.begin() + own;
+    if (std::is_sorted(touched_.begin(), mid) && std::is_sorted(mid, touched_.end())) {
+      if (mid == touched_.end()) return;
+      merged_.resize(touched_.size());
+      std::merge(touched_.begin(), mid, mid, touched_.end(), merged_.begin());
+      touched_.swap(merged_);
+    } else {
+      std::sort(touched_.begin(), touched_.end());
+    }
+  }
   // A dense accumulator by (lead) column and the columns a row touched: merging needs no sort of
   // the entries, only of the touched columns.
-  template <class Row>
+  template <bool kValues = true, class Row>
   void Gather(const Row& row, double w) {
     const auto& [cols, vals] = row;
     for (std::size_t e = 0; e < cols.size(); ++e) {
@@ -119,14 +153,18 @@ class RowTie {
         seen_[c] = 1;
         touched_.push_back(static_cast<int>(c));
       }
-      acc_[c] += w * vals[e];
+      if constexpr (kValues) acc_[c] += w * vals[e];
     }
+  }
+  void Clear(std::size_t c) {
+    acc_[c] = Scalar(0);
+    seen_[c] = 0;
   }
 
   const PlanarQuads& quads_;
   std::vector<Scalar> acc_;
   std::vector<char> seen_;
-  std::vector<int> touched_;
+  std::vector<int> touched_, merged_;
 };
 
 // Right-hand sides of the tied system, in place: row a gets the pair's area-weighted mean, row b 0.

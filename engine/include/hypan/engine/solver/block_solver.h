@@ -76,14 +76,22 @@ std::vector<int> TarjanComponents(const Graph& g, int& count) {
     if (index[root] >= 0) continue;
     visit(root);
     while (!call.empty()) {
+      // Follow v's edges up to the first unvisited node (the inner loop runs over most edges).
       const int v = call.back().first;
-      if (call.back().second < g.Degree(v)) {
-        const int w = g.Edge(v, call.back().second++);
+      const std::size_t degree = g.Degree(v);
+      std::size_t k = call.back().second;
+      int descend = -1;
+      while (k < degree) {
+        const int w = g.Edge(v, k++);
         if (index[w] < 0) {
-          visit(w);
-        } else if (comp[w] < 0) {  // visited and not yet assigned: on the stack
-          low[v] = std::min(low[v], index[w]);
+          descend = w;
+          break;
         }
+        if (comp[w] < 0) low[v] = std::min(low[v], index[w]);  // visited, not yet assigned: on the stack
+      }
+      call.back().second = k;
+      if (descend >= 0) {
+        visit(descend);
         continue;
       }
       call.pop_back();
