@@ -60,7 +60,7 @@ void BM_UnifiedHarmonicCase(benchmark::State& state) {
   const Panels p = Ogive();
   const LoadReference ref{0.785, 10.0, Eigen::Vector3d::Zero()};
   const auto include = ForebodyComponents(p, false);
-  const MotionField pitch = PitchMotion(p, 5.0, 10.0), plunge = PlungeMotion(p, 10.0);
+  const std::vector<MotionField> motions{PitchMotion(p, 5.0, 10.0), PlungeMotion(p, 10.0)};
   for (auto _ : state) {
     double mach = 3.0;
     SteadyLinearOptions o;
@@ -76,8 +76,9 @@ void BM_UnifiedHarmonicCase(benchmark::State& state) {
     const SteadyLinearModel steady(p, mach, o);
     const SteadySurfaceFlow f = steady.Solve(0, 0);
     UnsteadyLinearModel model(steady, 0.5, 10.0, uo);
-    for (const MotionField* m : {&pitch, &plunge})
-      benchmark::DoNotOptimize(IntegrateComplexLoads(p, model.Pressure(f, model.AddMotion(*m)).cp, ref, include));
+    const std::size_t first = model.AddMotions(motions);  // as the analysis API does
+    for (std::size_t i = first; i < first + motions.size(); ++i)
+      benchmark::DoNotOptimize(IntegrateComplexLoads(p, model.Pressure(f, i).cp, ref, include));
   }
 }
 BENCHMARK(BM_UnifiedHarmonicCase)->ArgName("unified")->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)

@@ -27,14 +27,13 @@ void BM_UnsteadyCase(benchmark::State& state) {
   LoadReference ref;
   ref.length = 10.0;
   const auto include = ForebodyComponents(p, false);
-  const MotionField pitch = PitchMotion(p, 5.0, 10.0), plunge = PlungeMotion(p, 10.0);
+  const std::vector<MotionField> motions{PitchMotion(p, 5.0, 10.0), PlungeMotion(p, 10.0)};
   std::size_t triangles = 0, pairs = 0;
   for (auto _ : state) {
     UnsteadyLinearModel model(steady, k, 10.0);
-    for (const MotionField* m : {&pitch, &plunge}) {
-      const std::size_t i = model.AddMotion(*m);
+    const std::size_t first = model.AddMotions(motions);  // as the analysis API does
+    for (std::size_t i = first; i < first + motions.size(); ++i)
       benchmark::DoNotOptimize(IntegrateComplexLoads(p, model.Pressure(f, i).cp, ref, include));
-    }
     triangles = model.statistics().triangles;
     pairs = model.statistics().pairs;
   }

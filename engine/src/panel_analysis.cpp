@@ -186,7 +186,7 @@ SteadyCase MachPoint::Solve(double alpha, double beta, bool with_fields) const {
 
 std::unique_ptr<UnsteadyLinearModel> MachPoint::HarmonicModel(double k) const {
   auto u = std::make_unique<UnsteadyLinearModel>(*model_, k, analysis_->reference().length, unsteady_options_);
-  for (const auto& motion : analysis_->motions()) u->AddMotion(motion);
+  u->AddMotions(analysis_->motions());
   return u;
 }
 

@@ -1,10 +1,12 @@
 // Compiled with -fno-math-errno -fno-trapping-math -fopenmp-simd (kernels/CMakeLists.txt) so that
-// GCC calls libmvec's vector atan2 and log1p; IEEE semantics otherwise.
+// GCC calls libmvec's vector atan2, log1p, cos and sin; IEEE semantics otherwise.
 #include <math.h>
 
 extern "C" {
 __attribute__((simd("notinbranch"), const)) double atan2(double, double) noexcept;
 __attribute__((simd("notinbranch"), const)) double log1p(double) noexcept;
+__attribute__((simd("notinbranch"), const)) double cos(double) noexcept;
+__attribute__((simd("notinbranch"), const)) double sin(double) noexcept;
 }
 
 #include <algorithm>
@@ -331,6 +333,17 @@ void HarmonicSourceBatchScalar(const SourcePanelSet& set, std::span<const int> i
     grad[3 * k] = r.grad.x;
     grad[3 * k + 1] = r.grad.y;
     grad[3 * k + 2] = r.grad.z;
+  }
+}
+
+void CosSinBatch(std::span<const double> angle, std::span<double> c, std::span<double> s) {
+  const std::size_t m = angle.size();
+  const double* a = angle.data();
+  double *co = c.data(), *si = s.data();
+#pragma omp simd
+  for (std::size_t k = 0; k < m; ++k) {
+    co[k] = cos(a[k]);
+    si[k] = sin(a[k]);
   }
 }
 

@@ -142,5 +142,18 @@ TEST(HarmonicSourceBatch, EqualsTheScalarKernelPairByPair) {
   EXPECT_LT(vector_pairs, total);
 }
 
+// The harmonic assembly's phase factors over SIMD lanes against libm's, at the angles it meets
+// (|λ Δx| up to a few radians) and beyond; the odd length leaves a remainder lane.
+TEST(CosSinBatch, EqualsTheScalarFunctions) {
+  std::vector<double> angle;
+  for (int k = -1001; k <= 1001; ++k) angle.push_back(0.0123 * k + 1e-3 * std::sin(k));
+  std::vector<double> c(angle.size()), s(angle.size());
+  CosSinBatch(angle, c, s);
+  for (std::size_t k = 0; k < angle.size(); ++k) {
+    EXPECT_NEAR(c[k], std::cos(angle[k]), 4e-16) << angle[k];
+    EXPECT_NEAR(s[k], std::sin(angle[k]), 4e-16) << angle[k];
+  }
+}
+
 }  // namespace
 }  // namespace hypan::kernels

@@ -320,6 +320,27 @@ TEST(UnsteadyLinear, RigidModeGeneralizedForcesAreTheLoadsAndVertexModesAreExact
   EXPECT_NEAR(std::abs(q_zz - Complex(lz.re.CN, lz.im.CN)), 0.0, 1e-12 * std::abs(q_zz));
 }
 
+// Motions added together (one solve, one pass over the influence, in groups of four) give each
+// motion's Cp as adding them one at a time does, on a body with planar quads (tied rows).
+TEST(UnsteadyLinear, MotionsAddedTogetherEqualMotionsAddedOneByOne) {
+  const Panels p = MakePanels(MakeBody(testing_support::BentNose(2.0, 0.6, 1.5, 3.0, 14, 12, false)));
+  const SteadyLinearModel steady(p, 2.2);
+  ASSERT_FALSE(steady.quads().empty());
+  const std::vector<MotionField> motions{PitchMotion(p, 0.4, 1.0), PlungeMotion(p, 1.0), YawMotion(p, 0.4, 1.0),
+                                         PitchMotion(p, 2.0, 1.0), PlungeMotion(p, 2.0)};
+  UnsteadyLinearModel together(steady, 0.8, 3.5), alone(steady, 0.8, 3.5);
+  alone.AddMotion(motions[0]);  // an index offset for `together` to keep
+  const std::size_t first = together.AddMotion(motions[0]) + 1;
+  ASSERT_EQ(together.AddMotions(std::span(motions).subspan(1)), first);
+  const SteadySurfaceFlow f = steady.Solve(3 * kDeg, 0);
+  for (std::size_t m = 1; m < motions.size(); ++m) {
+    const UnsteadySurfaceFlow a = alone.Pressure(f, alone.AddMotion(motions[m]));
+    const UnsteadySurfaceFlow t = together.Pressure(f, first + m - 1);
+    const double scale = MaxAbs(a.cp);
+    for (std::size_t i = 0; i < p.count; ++i) EXPECT_NEAR(std::abs(t.cp[i] - a.cp[i]), 0.0, 1e-13 * scale) << m;
+  }
+}
+
 // The adjoint functionals give every motion's loads, hinge moment and generalized forces as
 // the direct solve does, on full and half bodies at incidence (the "further mode" path).
 TEST(UnsteadyLinear, AdjointFunctionalsEqualTheDirectSolution) {

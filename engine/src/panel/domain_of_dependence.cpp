@@ -263,14 +263,17 @@ DodResult DomainOfDependence::Query(std::span<const Eigen::Vector3d> points) con
     }
   }
   if (failure) std::rethrow_exception(failure);
+  // The lists side by side, copied (and freed) in parallel: the points' offsets first.
   DodResult r;
-  r.offsets.reserve(points.size() + 1);
-  std::size_t total = 0;
-  for (const auto& v : per_point) total += v.size();
-  r.panels.reserve(total);
-  for (auto& v : per_point) {
-    r.panels.insert(r.panels.end(), v.begin(), v.end());
-    r.offsets.push_back(r.panels.size());
+  r.offsets.resize(points.size() + 1);
+  for (std::size_t i = 0; i < points.size(); ++i) r.offsets[i + 1] = r.offsets[i] + per_point[i].size();
+  r.panels.resize(r.offsets.back());  // uninitialised (large_array.h): every entry is copied below
+  const auto count = static_cast<std::ptrdiff_t>(points.size());
+#pragma omp parallel for schedule(dynamic, 64)
+  for (std::ptrdiff_t i = 0; i < count; ++i) {
+    auto& v = per_point[static_cast<std::size_t>(i)];
+    std::copy(v.begin(), v.end(),
+              r.panels.begin() + static_cast<std::ptrdiff_t>(r.offsets[static_cast<std::size_t>(i)]));
     std::vector<int>().swap(v);
   }
   return r;

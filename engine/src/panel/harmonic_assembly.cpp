@@ -94,7 +94,7 @@ HarmonicInfluence AssembleHarmonicInfluence(const Panels& p, std::span<const cha
     kernels::SourceBatchScratch scratch;
     std::vector<int> list;
     std::vector<std::size_t> slot;
-    std::vector<double> psi, grad;
+    std::vector<double> psi, grad, angle, cos_theta, sin_theta;
     // Receiver Mach numbers: every source in frames at the current row's M_i (subinclined there:
     // checked above). Rebuilt when M_i changes (rows of one ring share it), once per thread.
     std::optional<kernels::SourcePanelSet> row_set;
@@ -125,11 +125,15 @@ HarmonicInfluence AssembleHarmonicInfluence(const Panels& p, std::span<const cha
       const auto& r = g.receivers[i];
       std::span<const int> cols(A.cols.data() + begin, end - begin);
       const bool at_receiver = receiver_row(i);
-      // Adds Ψ and ∇Ψ of panel j (or of its mirror image) at x, with its phase, to slot k.
-      auto add = [&](std::size_t k, std::size_t j, bool mirror, double h_psi, const Point3& h_grad) {
-        const double lambda = rates[at_receiver ? i : j].lambda;
+      // The phase of panel j's term at x: its angle.
+      auto phase_angle = [&](std::size_t j) { return -rates[at_receiver ? i : j].lambda * (x.x - p.centroid[0][j]); };
+      // Adds Ψ and ∇Ψ of panel j (or of its mirror image) at x, with the phase e^{iθ} (cos θ, sin θ),
+      // to slot k.
+      auto add = [&](std::size_t k, std::size_t j, bool mirror, double h_psi, const Point3& h_grad, double cos_theta,
+                     double sin_theta) {
         const double ys = mirror ? -1.0 : 1.0;
-        const Complex phase = std::polar(1.0, -lambda * (x.x - p.centroid[0][j])) * (-kInv2Pi);
+        const double lambda = rates[at_receiver ? i : j].lambda;
+        const Complex phase = Complex(cos_theta, sin_theta) * (-kInv2Pi);
         const Complex vx = phase * Complex(h_grad.x, -lambda * h_psi), vy = phase * (ys * h_grad.y),
                       vz = phase * h_grad.z;
         A.values[begin + k] += r[0].x() * vx + r[0].y() * vy + r[0].z() * vz;
@@ -157,9 +161,14 @@ HarmonicInfluence AssembleHarmonicInfluence(const Panels& p, std::span<const cha
         grad.resize(3 * list.size());
         kernels::HarmonicSourceBatch(sources, list, mirror ? Mirror(x) : x, at_receiver ? rates[i].mu : 0,
                                      at_receiver ? nullptr : source_mu.data(), kernel, psi, grad, triangles, scratch);
+        angle.resize(list.size());
+        cos_theta.resize(list.size());
+        sin_theta.resize(list.size());
+        for (std::size_t e = 0; e < list.size(); ++e) angle[e] = phase_angle(static_cast<std::size_t>(list[e]));
+        kernels::CosSinBatch(angle, cos_theta, sin_theta);
         for (std::size_t e = 0; e < list.size(); ++e)
           add(slot[e], static_cast<std::size_t>(list[e]), mirror, psi[e],
-              {grad[3 * e], grad[3 * e + 1], grad[3 * e + 2]});
+              {grad[3 * e], grad[3 * e + 1], grad[3 * e + 2]}, cos_theta[e], sin_theta[e]);
       }
       {  // the panel's own term: its outer-side limit (scalar)
         const auto self =
@@ -167,7 +176,8 @@ HarmonicInfluence AssembleHarmonicInfluence(const Panels& p, std::span<const cha
         const auto& v = g.vertices[i];
         const kernels::HarmonicSourceIntegral h =
             kernels::HarmonicSourceGradient(g.frames[i], v[0], v[1], v[2], x, true, rates[i].mu, kernel);
-        add(self, i, false, h.psi, h.grad);
+        const double theta = phase_angle(i);
+        add(self, i, false, h.psi, h.grad, std::cos(theta), std::sin(theta));
         triangles += static_cast<std::size_t>(h.triangles);
       }
     }

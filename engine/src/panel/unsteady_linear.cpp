@@ -84,57 +84,86 @@ UnsteadyLinearModel::UnsteadyLinearModel(const SteadyLinearModel& steady, double
   }
 }
 
-std::size_t UnsteadyLinearModel::AddMotion(const MotionField& m) {
+std::size_t UnsteadyLinearModel::AddMotion(const MotionField& m) { return AddMotions({&m, 1}); }
+
+std::size_t UnsteadyLinearModel::AddMotions(std::span<const MotionField> motions) {
   const Panels& p = steady_->panels();
-  if (m.h_hat.size() != p.count || m.dh[0].size() != p.count || m.dh[1].size() != p.count || m.dh[2].size() != p.count)
-    throw InputError("motion", fmt::format("motion '{}' does not match the {} panels", m.name, p.count));
-  if (p.mirror_y && !m.symmetric)
-    throw InputError("motion", fmt::format("motion '{}' is not symmetric about y = 0, and the mesh is a half body "
-                                           "(mirrored): use the full body",
-                                           m.name));
-  const std::size_t n = p.count;
+  for (const MotionField& m : motions) {
+    if (m.h_hat.size() != p.count || m.dh[0].size() != p.count || m.dh[1].size() != p.count ||
+        m.dh[2].size() != p.count)
+      throw InputError("motion", fmt::format("motion '{}' does not match the {} panels", m.name, p.count));
+    if (p.mirror_y && !m.symmetric)
+      throw InputError("motion", fmt::format("motion '{}' is not symmetric about y = 0, and the mesh is a half body "
+                                             "(mirrored): use the full body",
+                                             m.name));
+  }
+  const std::size_t first = motions_.size();
+  // Motions in groups of up to kGroup: one solve and one pass over the influence per group, with
+  // every column's sums in registers.
+  constexpr std::size_t kGroup = 4;
+  for (std::size_t g0 = 0; g0 < motions.size(); g0 += kGroup) {
+    const std::span<const MotionField> group = motions.subspan(g0, std::min(kGroup, motions.size() - g0));
+    AddMotionGroup<kGroup>(group);
+  }
+  return first;
+}
+
+template <std::size_t kGroup>
+void UnsteadyLinearModel::AddMotionGroup(std::span<const MotionField> group) {
+  const Panels& p = steady_->panels();
+  const std::size_t n = p.count, columns = 4 * group.size();
   const auto N = static_cast<Eigen::Index>(n);
-  // Right-hand sides w·∇φ₁ = ik w·ĥ (basis 0) and w·D_c h (bases 1..3).
-  Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(N, 4);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!active_[i]) continue;
-    const auto r = static_cast<Eigen::Index>(i);
-    rhs(r, 0) = Complex(0, k_ * w_[i].dot(m.h_hat[i]));
-    for (int c = 0; c < 3; ++c) rhs(r, c + 1) = w_[i].dot(m.dh[c][i]);
+  // Right-hand sides w·∇φ₁ = ik w·ĥ (basis 0) and w·D_c h (bases 1..3), four columns per motion.
+  Eigen::MatrixXcd rhs = Eigen::MatrixXcd::Zero(N, static_cast<Eigen::Index>(columns));
+  for (std::size_t q = 0; q < group.size(); ++q) {
+    const MotionField& m = group[q];
+    const auto c0 = static_cast<Eigen::Index>(4 * q);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!active_[i]) continue;
+      const auto r = static_cast<Eigen::Index>(i);
+      rhs(r, c0) = Complex(0, k_ * w_[i].dot(m.h_hat[i]));
+      for (int c = 0; c < 3; ++c) rhs(r, c0 + c + 1) = w_[i].dot(m.dh[c][i]);
+    }
   }
   Eigen::MatrixXcd tied = rhs;  // rhs itself stays each control point's own normal component
   TieRightHandSides(tied, steady_->quads());
-  const Eigen::MatrixXcd sol = solver_.Solve(tied);
+  // Row-major: a source's strengths in every column are one contiguous run for the sums below.
+  using RowMajor = Eigen::Matrix<Complex, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  const RowMajor sol = solver_.Solve(tied);
 
-  Basis b;
-  for (int c = 0; c < 4; ++c) {
-    b.phi[c].assign(n, Complex{});
-    b.grad[c].assign(n, Eigen::Vector3cd::Zero());
-  }
+  std::vector<Basis> bases(group.size());
+  for (Basis& b : bases)
+    for (int c = 0; c < 4; ++c) {
+      b.phi[c].assign(n, Complex{});
+      b.grad[c].assign(n, Eigen::Vector3cd::Zero());
+    }
 #pragma omp parallel for schedule(dynamic, 64)
   for (std::size_t i = 0; i < n; ++i) {
     if (!active_[i]) continue;
-    std::array<Complex, 4> phi{}, s1{}, s2{};
+    std::array<Complex, 4 * kGroup> phi{}, s1{}, s2{};
     const SparseRowsT<Complex>& A = influence_.normalwash;
     for (std::size_t e = A.offsets[i]; e < A.offsets[i + 1]; ++e) {
-      const auto j = static_cast<Eigen::Index>(A.cols[e]);
-      for (int c = 0; c < 4; ++c) {
-        const Complex sigma = sol(j, c);
-        phi[c] += influence_.potential[e] * sigma;
-        s1[c] += influence_.tangent1[e] * sigma;
-        s2[c] += influence_.tangent2[e] * sigma;
+      const Complex* sigma = sol.data() + static_cast<std::size_t>(A.cols[e]) * columns;
+      const Complex t1 = influence_.tangent1[e], t2 = influence_.tangent2[e], ph = influence_.potential[e];
+      for (std::size_t c = 0; c < columns; ++c) {
+        phi[c] += ph * sigma[c];
+        s1[c] += t1 * sigma[c];
+        s2[c] += t2 * sigma[c];
       }
     }
     const auto r = static_cast<Eigen::Index>(i);
-    for (int c = 0; c < 4; ++c) {
-      const Complex normal = rhs(r, c);
-      b.phi[c][i] = phi[c];
-      b.grad[c][i] = inverse_frames_[i].cast<Complex>() * Eigen::Vector3cd(normal, s1[c], s2[c]);
-    }
+    const Eigen::Matrix3cd inverse = inverse_frames_[i].cast<Complex>();
+    for (std::size_t q = 0; q < group.size(); ++q)
+      for (std::size_t c = 0; c < 4; ++c) {
+        const std::size_t col = 4 * q + c;
+        bases[q].phi[c][i] = phi[col];
+        bases[q].grad[c][i] = inverse * Eigen::Vector3cd(rhs(r, static_cast<Eigen::Index>(col)), s1[col], s2[col]);
+      }
   }
-  motions_.push_back(m);
-  bases_.push_back(std::move(b));
-  return motions_.size() - 1;
+  for (std::size_t q = 0; q < group.size(); ++q) {
+    motions_.push_back(group[q]);
+    bases_.push_back(std::move(bases[q]));
+  }
 }
 
 void UnsteadyLinearModel::Velocity(std::size_t motion, double alpha, double beta, std::vector<Complex>& phi,

@@ -81,4 +81,8 @@ void HarmonicSourceBatchScalar(const SourcePanelSet& set, std::span<const int> i
                                const double* mu_of_source, const HarmonicKernelOptions& options, std::span<double> psi,
                                std::span<double> grad);
 
+// cos and sin of angle[k] into c[k] and s[k], over SIMD lanes (libmvec: within 4 ulp): the
+// harmonic assembly's phase factors, one per pair. c and s hold at least angle.size() elements.
+void CosSinBatch(std::span<const double> angle, std::span<double> c, std::span<double> s);
+
 }  // namespace hypan::kernels

@@ -14,6 +14,7 @@
 // changes there by ik ĥ·V̂). At k = 0 a pitch θ gives θ times the steady dCp/dα, and a plunge
 // normalised to α = -ikζ the same.
 #include <complex>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -84,6 +85,9 @@ class UnsteadyLinearModel {
   // Solves the motion's basis problems (the ik ĥ term and D h along x̂, ŷ, ẑ); returns its index.
   // Throws InputError for an antisymmetric motion on a half body.
   std::size_t AddMotion(const MotionField& motion);
+  // The same for several motions in one solve and one pass over the influence (each motion's
+  // result as AddMotion's to round-off); returns the first one's index, the others follow.
+  std::size_t AddMotions(std::span<const MotionField> motions);
 
   // The motion's complex Cp about the steady flow `mean` (Solve of the steady model).
   UnsteadySurfaceFlow Pressure(const SteadySurfaceFlow& mean, std::size_t motion) const;
@@ -108,6 +112,9 @@ class UnsteadyLinearModel {
   // dCp/ds of blunt-face panel i about the mean flow (Newtonian: 2 Cp_max s, 0 in the shadow).
   double NewtonianSlope(const SteadySurfaceFlow& mean, std::size_t i) const;
   bool MeanAtVacuum(const SteadySurfaceFlow& mean, std::size_t panel) const;
+  // AddMotions for at most kGroup motions.
+  template <std::size_t kGroup>
+  void AddMotionGroup(std::span<const MotionField> group);
 
   const SteadyLinearModel* steady_;
   double k_, ref_length_;
