@@ -98,8 +98,8 @@ std::size_t UnsteadyLinearModel::AddMotions(std::span<const MotionField> motions
                                              m.name));
   }
   const std::size_t first = motions_.size();
-  // Motions in groups of up to kGroup: one solve and one pass over the influence per group, with
-  // every column's sums in registers.
+  // Motions in groups of up to kGroup: one solve and one pass over the influence per group, each
+  // row's sums for every column in fixed-size arrays.
   constexpr std::size_t kGroup = 4;
   for (std::size_t g0 = 0; g0 < motions.size(); g0 += kGroup) {
     const std::span<const MotionField> group = motions.subspan(g0, std::min(kGroup, motions.size() - g0));
