@@ -49,7 +49,7 @@ TEST(LargeBlocks, AFreshBlockGivesBackAsManyKeptBytes) {
 
 TEST(LargeBlocks, TheCapGivesBackTheOldestAndLargerBlocksAreNeverKept) {
   TrimLargeBlockCache();
-  const std::size_t third = (kLargeBlockCacheBytes / 3 + 2 * kMiB - 1) / (2 * kMiB) * (2 * kMiB);
+  const std::size_t third = RoundUpToLargeBlock(kLargeBlockCacheBytes / 3);
   void* a = AllocateLargeBlock(third);
   void* b = AllocateLargeBlock(third);
   void* c = AllocateLargeBlock(third);

@@ -16,8 +16,6 @@
 namespace hypan::engine {
 namespace {
 
-constexpr std::size_t kBlockAlign = std::size_t{2} << 20;
-
 struct KeptBlock {
   char* data;
   std::size_t bytes;     // its size
@@ -43,7 +41,7 @@ void GiveBackOldest(KeptBlocks& k, std::size_t bytes) noexcept {
   std::size_t drop = 0, freed = 0;
   for (; drop < k.blocks.size() && freed < bytes; ++drop) {
     KeptBlock& b = k.blocks[drop];
-    const std::size_t need = (bytes - freed + kBlockAlign - 1) / kBlockAlign * kBlockAlign;
+    const std::size_t need = RoundUpToLargeBlock(bytes - freed);
 #if defined(__linux__) && defined(MADV_DONTNEED)
     if (need < b.resident && madvise(b.data + (b.resident - need), need, MADV_DONTNEED) == 0) {
       b.resident -= need;
@@ -75,7 +73,7 @@ void* AllocateLargeBlock(std::size_t bytes) {
     // never pass the most the live ones alone have held: the cache adds nothing to the peak.
     GiveBackOldest(k, bytes);
   }
-  void* p = std::aligned_alloc(kBlockAlign, bytes);
+  void* p = std::aligned_alloc(kLargeBlockAlign, bytes);
   if (!p) throw std::bad_alloc();
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   madvise(p, bytes, MADV_HUGEPAGE);  // advisory: ignored where unsupported

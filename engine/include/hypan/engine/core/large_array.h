@@ -33,11 +33,16 @@ void TrimLargeBlockCache() noexcept;
 // The bytes kept now.
 std::size_t KeptLargeBlockBytes() noexcept;
 inline constexpr std::size_t kLargeBlockCacheBytes = std::size_t{512} << 20;
+// Large blocks' alignment and size granule: a transparent huge page.
+inline constexpr std::size_t kLargeBlockAlign = std::size_t{2} << 20;
+inline constexpr std::size_t RoundUpToLargeBlock(std::size_t bytes) {
+  return (bytes + kLargeBlockAlign - 1) / kLargeBlockAlign * kLargeBlockAlign;
+}
 
 template <class T>
 struct HugePageAllocator {
   using value_type = T;
-  static constexpr std::size_t kThreshold = std::size_t{4} << 20, kAlign = std::size_t{2} << 20;
+  static constexpr std::size_t kThreshold = std::size_t{4} << 20;
 
   HugePageAllocator() = default;
   template <class U>
@@ -46,14 +51,14 @@ struct HugePageAllocator {
   T* allocate(std::size_t n) {
     const std::size_t bytes = n * sizeof(T);
     if (bytes < kThreshold) return std::allocator<T>().allocate(n);
-    return static_cast<T*>(AllocateLargeBlock(Rounded(bytes)));
+    return static_cast<T*>(AllocateLargeBlock(RoundUpToLargeBlock(bytes)));
   }
   void deallocate(T* p, std::size_t n) noexcept {
     const std::size_t bytes = n * sizeof(T);
     if (bytes < kThreshold)
       std::allocator<T>().deallocate(p, n);
     else
-      ReleaseLargeBlock(p, Rounded(bytes));
+      ReleaseLargeBlock(p, RoundUpToLargeBlock(bytes));
   }
   template <class U>
   void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
@@ -68,9 +73,6 @@ struct HugePageAllocator {
   bool operator==(const HugePageAllocator<U>&) const noexcept {
     return true;
   }
-
- private:
-  static std::size_t Rounded(std::size_t bytes) { return (bytes + kAlign - 1) / kAlign * kAlign; }
 };
 
 template <class T>
