@@ -12,6 +12,7 @@ __attribute__((simd("notinbranch"), const)) double sin(double) noexcept;
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 
 #include "hypan/kernels/point3_ops.h"
 #include "hypan/kernels/supersonic_influence_batch.h"
@@ -166,6 +167,91 @@ inline __attribute__((always_inline)) void Edge(double x1, double y1, double R1,
   }
 }
 
+// Below this |b| the scalar kernel finds an edge's cone crossings from the polynomial in s; the
+// lanes leave those edges to it (kLFormMinB in supersonic_influence.cpp).
+constexpr double kClippedEdgeMinB = 1e-3;
+
+// One edge of a triangle that P's Mach cone clips, as Edge<false> above: the DoD part of the edge
+// is one interval (the cone's upstream nappe is convex), bounded by vertices or by the edge's
+// crossings of the cone, where R = 0 and l = ±g (IntegrateEdge in supersonic_influence.cpp). The
+// crossings are l1 + s b u = ±g (u: distance from (x1, y1)); of the three pieces they cut [0, L]
+// into, the one whose midpoint is in the DoD is integrated. r1, r2: the vertices' R². Flags `bad`
+// where the scalar kernel must decide: near-sonic edges, or more than one piece found (round-off).
+inline __attribute__((always_inline)) void ClippedEdge(double x1, double y1, double r1, double x2, double y2, double r2,
+                                                       double h, double s, double& ax, double& ay, double& angle,
+                                                       double& bad) {
+  // Conditions are carried as 0/1 doubles (I): a select of one boolean on another, which && and
+  // || produce here, keeps GCC from vectorising the loop.
+  auto I = [](bool c) { return c ? 1.0 : 0.0; };
+  const double dx = x2 - x1, dy = y2 - y1;
+  const double L = std::sqrt(dx * dx + dy * dy);
+  const double inv = 1.0 / (L > 0 ? L : 1.0);
+  const double tx = dx * inv, ty = dy * inv;
+  const double nx = s * ty, ny = -s * tx;
+  const double a = nx * x1 + ny * y1;
+  const double b = nx * nx - ny * ny;
+  const double l1v = ny * x1 + nx * y1, l2v = ny * x2 + nx * y2;
+  const double g2 = a * a - b * h * h;
+  const double g = std::sqrt(g2 > 0 ? g2 : 0.0);
+  const double lform = I(std::abs(b) >= kClippedEdgeMinB);
+  const double slope = lform > 0 ? s * b : 1.0;  // dl/du
+  const double ua = (-g - l1v) / slope, ub = (g - l1v) / slope;
+  const double lo = g2 >= 0 ? (ua < ub ? ua : ub) : L, hi = g2 >= 0 ? (ua < ub ? ub : ua) : L;
+  const double c_lo = lo < 0 ? 0.0 : (lo > L ? L : lo), c_hi = hi < 0 ? 0.0 : (hi > L ? L : hi);
+  const double bsafe = lform > 0 ? b : 1.0;
+  auto in_dod = [&](double u0, double u1) {
+    const double m = 0.5 * (u0 + u1), l = l1v + s * b * m;
+    return I(u1 > u0) * I(x1 + m * tx < 0) * I((g2 - l * l) / bsafe > 0);
+  };
+  const double p0 = in_dod(0.0, c_lo), p1 = in_dod(c_lo, c_hi), p2 = in_dod(c_hi, L), pieces = p0 + p1 + p2;
+  const double one = I(pieces == 1.0);
+  const double u_s = p0 > 0 ? 0.0 : (p1 > 0 ? c_lo : c_hi), u_e = p0 > 0 ? c_lo : (p1 > 0 ? c_hi : L);
+  // An end strictly inside (0, L) is a crossing; else the vertex at 0 or L.
+  const double root1 = I(u_s > 0) * I(u_s < L), root2 = I(u_e > 0) * I(u_e < L);
+  const double lr1 = l1v + s * b * u_s, lr2 = l1v + s * b * u_e;
+  const double e1l = root1 > 0 ? std::copysign(g, lr1) : (u_s > 0 ? l2v : l1v);
+  const double e2l = root2 > 0 ? std::copysign(g, lr2) : (u_e > 0 ? l2v : l1v);
+  const double rs = u_s > 0 ? r2 : r1, re = u_e > 0 ? r2 : r1;
+  const double e1R = root1 > 0 ? 0.0 : std::sqrt(rs > 0 ? rs : 0.0);
+  const double e2R = root2 > 0 ? 0.0 : std::sqrt(re > 0 ? re : 0.0);
+  const double N0 = e2l * e1R - e1l * e2R;
+  const double N = s * N0;
+  const double D = b * e1R * e2R + e1l * e2l;
+  const double Dsafe = D != 0 ? D : 1.0;
+  const double T = N / Dsafe, z = b * T * T;
+  const double series = T * (1 + z * (-1.0 / 3 + z * (1.0 / 5 + z * (-1.0 / 7 + z * (1.0 / 9 - z / 11)))));
+  const double sb = std::sqrt(std::abs(b));
+  const double sbsafe = sb > 0 ? sb : 1.0;
+  const double wedge = root1 * root2 * I(b > 0);    // both ends on the cone: a Mach wedge, π/√b
+  const double at_any = atan2(sb * N, D) / sbsafe;  // every call on every lane, then selected
+  const double at = wedge > 0 ? std::numbers::pi / sbsafe : at_any;
+  const double use_atanh = I(D > 0) * I(z > -0.25);
+  const double xa = sb * T;
+  const double num = std::abs(e2l) + sb * e2R, den = std::abs(e1l) + sb * e1R;
+  const double den_safe = den > 0 ? den : 1.0;
+  double arg = use_atanh > 0 ? 2 * xa / (1 - xa) : (num - den) / den_safe;
+  arg = b < 0 ? arg : 0.0;
+  const double lg = log1p(arg);
+  const double sign_l = (e1l + e2l) < 0 ? -1.0 : 1.0;
+  const double lval = use_atanh > 0 ? 0.5 * lg / sbsafe : -s * sign_l * lg / sbsafe;
+  const double use_series = (1 - wedge) * I(D > 0) * I(std::abs(z) < 1e-3);
+  const double F1raw = use_series > 0 ? series : (b > 0 ? at : lval);
+  const double log_form_bad = I(b < 0) * (1 - use_atanh) * (1 - I(num > 0) * I(den > 0));
+  const double invalid = std::max(std::max(I(!(L > 0)), 1 - lform),
+                                  std::max(std::max(I(pieces > 1.5), log_form_bad), I(!(std::abs(F1raw) < 1e300))));
+  bad = std::max(bad, invalid);
+  const double F1 = one > 0 ? F1raw : 0.0;
+  ax += nx * F1;
+  ay += ny * F1;
+  // The edge angle's change (EdgeAngleChange): one atan2 where an end is off the cone; both on it,
+  // each end's angle is ±π/2 by the sign of its y = sign(a) h l.
+  const double sg = a < 0 ? -h : h;
+  auto on_cone = [](double y) { return y == 0 ? 0.0 : (y < 0 ? -std::numbers::pi / 2 : std::numbers::pi / 2); };
+  const double th_any = atan2(h * a * N0, a * a * e1R * e2R + h * h * e1l * e2l);
+  const double th = root1 * root2 > 0 ? on_cone(sg * e2l) - on_cone(sg * e1l) : th_any;
+  angle += one * I(h != 0) * I(a != 0) > 0 ? s * th : 0.0;
+}
+
 }  // namespace
 
 std::size_t SourceGradientBatch(const SourcePanelSet& set, std::span<const int> idx, const Point3& p,
@@ -177,8 +263,15 @@ std::size_t SourceGradientBatch(const SourcePanelSet& set, std::span<const int> 
   const double px = p.x, py = p.y, pz = p.z;
   const int* id = idx.data();
   double* out = grad.data();
-  scratch.fallback.assign(kChunk, 0);
+  // Per chunk: each lane's state (0 done, 1 clipped by the cone, 2 for the scalar kernel), the
+  // clipped lanes' positions, flags and sources, and their gradients.
+  scratch.fallback.assign(3 * kChunk, 0);
+  scratch.buf.assign(4 * kChunk, 0.0);
   int* bad = scratch.fallback.data();
+  int* clipped = bad + kChunk;
+  int* clipped_source = clipped + kChunk;
+  double* clipped_grad = scratch.buf.data();  // three per lane, then the lanes' flags
+  double* clipped_bad = clipped_grad + 3 * kChunk;
   std::size_t scalar = 0;
   for (std::size_t start = 0; start < idx.size(); start += kChunk) {
     const std::size_t m = std::min(kChunk, idx.size() - start);
@@ -190,7 +283,7 @@ std::size_t SourceGradientBatch(const SourcePanelSet& set, std::span<const int> 
       const double R0 = T.R0, R1 = T.R1, R2 = T.R2, s = T.s;
       const bool inside = T.inside;
       const double area2 = T.area2;
-      int flag = inside && area2 != 0 ? 0 : 1;
+      int flag = 0;
       double Ax = 0, Ay = 0, angle = 0, unused = 0;
       Edge<false>(x0, y0, R0, x1, y1, R1, h, s, Ax, Ay, angle, flag, unused, unused, unused, unused);
       Edge<false>(x1, y1, R1, x2, y2, R2, h, s, Ax, Ay, angle, flag, unused, unused, unused, unused);
@@ -199,7 +292,33 @@ std::size_t SourceGradientBatch(const SourcePanelSet& set, std::span<const int> 
       out[3 * (start + k)] = J * (-Ax * g1x[j] + Ay * g2x[j] + hn * nx[j]);
       out[3 * (start + k) + 1] = J * (-Ax * g1y[j] + Ay * g2y[j] + hn * ny[j]);
       out[3 * (start + k) + 2] = J * (-Ax * g1z[j] + Ay * g2z[j] + hn * nz[j]);
-      bad[k] = flag;
+      bad[k] = area2 == 0 ? 2 : (!inside ? 1 : (flag ? 2 : 0));
+    }
+    // The lanes the cone clips, again over SIMD lanes with the crossings found (ClippedEdge).
+    std::size_t nc = 0;
+    for (std::size_t k = 0; k < m; ++k)
+      if (bad[k] == 1) {
+        clipped_source[nc] = id[start + k];
+        clipped[nc++] = static_cast<int>(k);
+      }
+#pragma omp simd
+    for (std::size_t c = 0; c < nc; ++c) {
+      const int j = clipped_source[c];
+      const LaneTriangle T = LocalTriangle(v, j, px, py, pz);
+      double flag = 0, Ax = 0, Ay = 0, angle = 0;  // all double: the loop vectorises in one mode
+      ClippedEdge(T.x0, T.y0, T.r0, T.x1, T.y1, T.r1, T.h, T.s, Ax, Ay, angle, flag);
+      ClippedEdge(T.x1, T.y1, T.r1, T.x2, T.y2, T.r2, T.h, T.s, Ax, Ay, angle, flag);
+      ClippedEdge(T.x2, T.y2, T.r2, T.x0, T.y0, T.r0, T.h, T.s, Ax, Ay, angle, flag);
+      const double hH3 = T.h != 0 ? -angle : 0.0, J = Jv[j], hn = hH3 * hsv[j];
+      clipped_grad[3 * c] = J * (-Ax * g1x[j] + Ay * g2x[j] + hn * nx[j]);
+      clipped_grad[3 * c + 1] = J * (-Ax * g1y[j] + Ay * g2y[j] + hn * ny[j]);
+      clipped_grad[3 * c + 2] = J * (-Ax * g1z[j] + Ay * g2z[j] + hn * nz[j]);
+      clipped_bad[c] = flag;
+    }
+    for (std::size_t c = 0; c < nc; ++c) {
+      const std::size_t k = static_cast<std::size_t>(clipped[c]);
+      bad[k] = clipped_bad[c] != 0 ? 2 : 0;
+      for (int e = 0; e < 3; ++e) out[3 * (start + k) + e] = clipped_grad[3 * c + e];
     }
     for (std::size_t k = 0; k < m; ++k) {
       if (!bad[k]) continue;

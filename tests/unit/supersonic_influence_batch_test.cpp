@@ -4,6 +4,7 @@
 // same absolute round-off).
 #include "hypan/kernels/supersonic_influence_batch.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -19,6 +20,8 @@ struct Case {
   std::vector<int> idx;
   std::vector<double> term_scale;  // size of the terms summed into ∇H1: round-off is relative to it
   std::vector<double> potential_scale;  // the same for H1
+  std::vector<SupersonicPanelFrame> frames;
+  std::vector<std::array<Point3, 3>> triangles;
 };
 
 // J (Σ|F1_i| (|Ge1| + |Ge2|) + |hH3| B/√q): the terms of ∇H1 before they cancel.
@@ -48,7 +51,7 @@ Case RandomCase(double M, unsigned seed, int n, bool near_sonic_edges) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> U(-1, 1);
   const double B = std::sqrt(M * M - 1);
-  Case c{SourcePanelSet(B), {}, {}, {}};
+  Case c{SourcePanelSet(B), {}, {}, {}, {}, {}};
   while (static_cast<int>(c.set.size()) < n) {
     const Point3 o{-3 - 2 * U(rng), 1.2 * U(rng) / B * 3, 1.2 * U(rng) / B * 3};
     Point3 a{o.x + 0.3 * U(rng), o.y + 0.3 * U(rng), o.z + 0.3 * U(rng)};
@@ -61,6 +64,8 @@ Case RandomCase(double M, unsigned seed, int n, bool near_sonic_edges) {
     if (f.status != PanelInclination::kSubinclined) continue;
     c.idx.push_back(static_cast<int>(c.set.size()));
     c.set.Add(f, a, b, d);
+    c.frames.push_back(f);
+    c.triangles.push_back({a, b, d});
     c.term_scale.push_back(TermScale(f, a, b, d, {0, 0, 0}));
     c.potential_scale.push_back(PotentialScale(f, a, b, d, {0, 0, 0}));
   }
@@ -68,7 +73,7 @@ Case RandomCase(double M, unsigned seed, int n, bool near_sonic_edges) {
 }
 
 TEST(SourceGradientBatch, EqualsTheScalarKernelPairByPair) {
-  std::size_t vector_pairs = 0, total = 0;
+  std::size_t vector_pairs = 0, total = 0, scalar_generic = 0, clipped_generic = 0;
   double worst = 0;
   for (double M : {1.2, 2.0, 6.0, 20.0})
     for (bool near_sonic : {false, true}) {
@@ -89,9 +94,29 @@ TEST(SourceGradientBatch, EqualsTheScalarKernelPairByPair) {
       }
       vector_pairs += c.idx.size() - scalar;
       total += c.idx.size();
+      if (!near_sonic) {
+        scalar_generic += scalar;
+        for (std::size_t k = 0; k < c.idx.size(); ++k) {  // triangles that P's Mach cone cuts
+          const int j = c.idx[k];
+          const auto& t = c.triangles[static_cast<std::size_t>(j)];
+          const LocalPosition loc = ToLocal(c.frames[static_cast<std::size_t>(j)], t[0], t[1], t[2], p);
+          bool in = false, out = false;
+          for (const LocalPoint2& q : loc.v) {
+            const bool inside = q.xi < 0 && q.xi * q.xi - q.eta * q.eta - loc.h * loc.h > 0;
+            in = in || inside;
+            out = out || !inside;
+          }
+          clipped_generic += in && out ? 1 : 0;
+        }
+      }
     }
   RecordProperty("worst_relative_difference", std::to_string(worst));
-  std::printf("worst relative difference %.3g\n", worst);
+  std::printf("%zu of %zu pairs that the cone clips (no near-sonic edges) left to the scalar kernel\n", scalar_generic,
+              clipped_generic);
+  // The clipped pairs have their own lane kernel: only round-off cases reach the scalar one.
+  EXPECT_GT(clipped_generic, 200u);
+  EXPECT_LE(scalar_generic, clipped_generic / 50);
+  std::printf("worst relative difference %.3g, %zu of %zu pairs vectorised\n", worst, vector_pairs, total);
   // Both paths are exercised.
   EXPECT_GT(vector_pairs, total / 5);
   EXPECT_LT(vector_pairs, total);
