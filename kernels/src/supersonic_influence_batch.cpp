@@ -177,9 +177,11 @@ constexpr double kClippedEdgeMinB = 1e-3;
 // crossings are l1 + s b u = ±g (u: distance from (x1, y1)); of the three pieces they cut [0, L]
 // into, the one whose midpoint is in the DoD is integrated. r1, r2: the vertices' R². Flags `bad`
 // where the scalar kernel must decide: near-sonic edges, or more than one piece found (round-off).
+template <bool kMoments>
 inline __attribute__((always_inline)) void ClippedEdge(double x1, double y1, double r1, double x2, double y2, double r2,
                                                        double h, double s, double& ax, double& ay, double& angle,
-                                                       double& bad) {
+                                                       double& bad, double& aF1, double& aFm1, double& nxFm1,
+                                                       double& nyFm1) {
   // Conditions are carried as 0/1 doubles (I): a select of one boolean on another, which && and
   // || produce here, keeps GCC from vectorising the loop.
   auto I = [](bool c) { return c ? 1.0 : 0.0; };
@@ -237,7 +239,8 @@ inline __attribute__((always_inline)) void ClippedEdge(double x1, double y1, dou
   const double use_series = (1 - wedge) * I(D > 0) * I(std::abs(z) < 1e-3);
   const double F1raw = use_series > 0 ? series : (b > 0 ? at : lval);
   const double log_form_bad = I(b < 0) * (1 - use_atanh) * (1 - I(num > 0) * I(den > 0));
-  const double invalid = std::max(std::max(I(!(L > 0)), 1 - lform),
+  const double near_sonic = kMoments ? I(!(std::abs(b) >= kMomentClosedFormMinB)) : 0.0;
+  const double invalid = std::max(std::max(std::max(I(!(L > 0)), 1 - lform), near_sonic),
                                   std::max(std::max(I(pieces > 1.5), log_form_bad), I(!(std::abs(F1raw) < 1e300))));
   bad = std::max(bad, invalid);
   const double F1 = one > 0 ? F1raw : 0.0;
@@ -250,6 +253,14 @@ inline __attribute__((always_inline)) void ClippedEdge(double x1, double y1, dou
   const double th_any = atan2(h * a * N0, a * a * e1R * e2R + h * h * e1l * e2l);
   const double th = root1 * root2 > 0 ? on_cone(sg * e2l) - on_cone(sg * e1l) : th_any;
   angle += one * I(h != 0) * I(a != 0) > 0 ? s * th : 0.0;
+  if constexpr (kMoments) {  // as Edge<true>; a crossing has R = 0
+    const double bm = std::abs(b) >= kMomentClosedFormMinB ? b : 1.0;
+    const double Fm1 = one > 0 ? (s * (e2l * e2R - e1l * e1R) + g2 * F1) / (2 * bm) : 0.0;
+    aF1 += a * F1;
+    aFm1 += a * Fm1;
+    nxFm1 += nx * Fm1;
+    nyFm1 += ny * Fm1;
+  }
 }
 
 }  // namespace
@@ -306,9 +317,10 @@ std::size_t SourceGradientBatch(const SourcePanelSet& set, std::span<const int> 
       const int j = clipped_source[c];
       const LaneTriangle T = LocalTriangle(v, j, px, py, pz);
       double flag = 0, Ax = 0, Ay = 0, angle = 0;  // all double: the loop vectorises in one mode
-      ClippedEdge(T.x0, T.y0, T.r0, T.x1, T.y1, T.r1, T.h, T.s, Ax, Ay, angle, flag);
-      ClippedEdge(T.x1, T.y1, T.r1, T.x2, T.y2, T.r2, T.h, T.s, Ax, Ay, angle, flag);
-      ClippedEdge(T.x2, T.y2, T.r2, T.x0, T.y0, T.r0, T.h, T.s, Ax, Ay, angle, flag);
+      double u = 0;                                // no moments
+      ClippedEdge<false>(T.x0, T.y0, T.r0, T.x1, T.y1, T.r1, T.h, T.s, Ax, Ay, angle, flag, u, u, u, u);
+      ClippedEdge<false>(T.x1, T.y1, T.r1, T.x2, T.y2, T.r2, T.h, T.s, Ax, Ay, angle, flag, u, u, u, u);
+      ClippedEdge<false>(T.x2, T.y2, T.r2, T.x0, T.y0, T.r0, T.h, T.s, Ax, Ay, angle, flag, u, u, u, u);
       const double hH3 = T.h != 0 ? -angle : 0.0, J = Jv[j], hn = hH3 * hsv[j];
       clipped_grad[3 * c] = J * (-Ax * g1x[j] + Ay * g2x[j] + hn * nx[j]);
       clipped_grad[3 * c + 1] = J * (-Ax * g1y[j] + Ay * g2y[j] + hn * ny[j]);
@@ -345,27 +357,84 @@ void SourceGradientBatchScalar(const SourcePanelSet& set, std::span<const int> i
   }
 }
 
+// The sums of a triangle's edge terms with moments (Edge<true>, ClippedEdge<true>).
+struct MomentSums {
+  double Ax = 0, Ay = 0, angle = 0, aF1 = 0, aFm1 = 0, nxFm1 = 0, nyFm1 = 0;
+};
+
+// One pair's harmonic Ψ and ∇Ψ from its edge sums: the local moments (TriangleSourceMoments), the
+// frame's scale J and C(μ² R²) linearised about the centroid (HarmonicSourceGradient). Returns 1
+// where the scalar kernel must take the pair (the linear fit's error above tolerance, or the
+// centroid beyond the series' range), else 0.
+inline __attribute__((always_inline)) double HarmonicFromSums(const SourcePanelArrays& v, int j, const LaneTriangle& T,
+                                                              const MomentSums& e, double px, double py, double pz,
+                                                              double mu_j, double tol, bool may_split, double& psi,
+                                                              double& gx, double& gy, double& gz) {
+  constexpr int kTerms = kCosOfRootTerms;
+  constexpr const std::array<double, kTerms>& t = kCosOfRootSeries;
+  const double B = v.B[j], B2 = B * B, h = T.h;
+  const double hH3 = -e.angle, J = v.J[j], hn = hH3 * v.hs[j];
+  const double H1 = e.aF1 + h * hH3;
+  const double Hm1 = (e.aFm1 - h * h * H1) / 3;
+  const double m_xi = e.nxFm1, m_eta = -e.nyFm1;
+  const double gHx = J * (-e.Ax * v.g1x[j] + e.Ay * v.g2x[j] + hn * v.nx[j]);
+  const double gHy = J * (-e.Ax * v.g1y[j] + e.Ay * v.g2y[j] + hn * v.ny[j]);
+  const double gHz = J * (-e.Ax * v.g1z[j] + e.Ay * v.g2z[j] + hn * v.nz[j]);
+  const double hsafe = v.hs[j] > 0 ? v.hs[j] : 1.0;
+  const double hnD = -h / hsafe * H1, iq = v.inv_q[j];  // n·(Q - P) H1; ConormalStep = (-B² n_x, n_y, n_z)/q
+  const double Dx = J * (m_xi * v.e1x[j] + m_eta * v.e2x[j] - hnD * B2 * v.nx[j] * iq);
+  const double Dy = J * (m_xi * v.e1y[j] + m_eta * v.e2y[j] + hnD * v.ny[j] * iq);
+  const double Dz = J * (m_xi * v.e1z[j] + m_eta * v.e2z[j] + hnD * v.nz[j] * iq);
+  // C at the centroid, and the estimate of the linear fit's error (HarmonicSourceGradient).
+  const double qx = px - (v.ax[j] + v.bx[j] + v.cx[j]) / 3, qy = py - (v.ay[j] + v.by[j] + v.cy[j]) / 3,
+               qz = pz - (v.az[j] + v.bz[j] + v.cz[j]) / 3;
+  const double s_c = qx * qx - B2 * (qy * qy + qz * qz);
+  const double spread = std::max(std::max(std::abs(T.r0 - s_c), std::abs(T.r1 - s_c)), std::abs(T.r2 - s_c));
+  const double s_min = std::min(std::min(s_c, T.r0), std::min(T.r1, T.r2));
+  const double mu2 = mu_j * mu_j, z = mu2 * s_c, z_min = mu2 * std::max(s_min, 0.0);
+  const double estimate = mu2 * mu2 / (12 + 4 * z_min) * spread * spread / 8;
+  double f = t[kTerms - 1], f1 = (kTerms - 1) * t[kTerms - 1], f2 = (kTerms - 1) * (kTerms - 2) * t[kTerms - 1];
+#pragma GCC unroll 16
+  for (int n = kTerms - 2; n >= 0; --n) {  // unrolled whole, so that the lane loop vectorises
+    f = f * z + t[n];
+    f1 = n >= 1 ? f1 * z + n * t[n] : f1;
+    f2 = n >= 2 ? f2 * z + n * (n - 1) * t[n] : f2;
+  }
+  const double c0 = f, c1 = mu2 * f1, c2 = mu2 * mu2 * f2;
+  const double Hs = J * H1, Hms = J * Hm1;
+  const double w0 = c0 - c1 * s_c, w2 = c2 * (Hms - s_c * Hs);
+  psi = w0 * Hs + c1 * Hms;
+  // ∇H_-1 = -G D, ∇s_c / 2 = G (P - Q_c), G = diag(1, -B², -B²)
+  gx = w0 * gHx - c1 * Dx + 2 * w2 * qx;
+  gy = w0 * gHy + c1 * B2 * Dy - 2 * w2 * B2 * qy;
+  gz = w0 * gHz + c1 * B2 * Dz - 2 * w2 * B2 * qz;
+  const double split = mu_j != 0 && may_split && estimate > tol ? 1.0 : 0.0;
+  return std::max(split, std::abs(z) < 0.5 ? 0.0 : 1.0);
+}
+
 std::size_t HarmonicSourceBatch(const SourcePanelSet& set, std::span<const int> idx, const Point3& p, double mu,
                                 const double* mu_of_source, const HarmonicKernelOptions& options, std::span<double> psi,
                                 std::span<double> grad, std::size_t& triangles, SourceBatchScratch& scratch) {
   const SourcePanelSet& S = set;
   const SourcePanelArrays v(S);
-  const double *ax = v.ax, *ay = v.ay, *az = v.az, *bx = v.bx, *by = v.by, *bz = v.bz, *cx = v.cx, *cy = v.cy,
-               *cz = v.cz;
-  const double *g1x = v.g1x, *g1y = v.g1y, *g1z = v.g1z, *g2x = v.g2x, *g2y = v.g2y, *g2z = v.g2z;
-  const double *e1x = v.e1x, *e1y = v.e1y, *e1z = v.e1z, *e2x = v.e2x, *e2y = v.e2y, *e2z = v.e2z;
-  const double *nx = v.nx, *ny = v.ny, *nz = v.nz, *Jv = v.J, *hsv = v.hs, *Bv = v.B, *iqv = v.inv_q;
+  const double* hsv = v.hs;
   const double px = p.x, py = p.y, pz = p.z;
   const double tol = options.tolerance;
   const bool may_split = options.max_level > 0;
-  // C(z) by its series, as EvaluateCosOfRoot for |z| < 1/2.
-  constexpr int kTerms = kCosOfRootTerms;
-  constexpr const std::array<double, kTerms>& t = kCosOfRootSeries;
   const int* id = idx.data();
-  scratch.fallback.assign(kChunk, 0);
-  scratch.buf.assign(kChunk, mu);
+  // Per chunk: each lane's μ (loaded before the lane loop, which then vectorises), whether it needs
+  // more than the first pass and whether the cone cuts it; the clipped lanes' positions, sources,
+  // μ, results (Ψ, ∇Ψ) and flags.
+  scratch.fallback.assign(4 * kChunk, 0);
+  scratch.buf.assign(7 * kChunk, mu);
   int* bad = scratch.fallback.data();
-  double* mu_lane = scratch.buf.data();  // each lane's μ, loaded before the lane loop (which then vectorises)
+  int* clipped = bad + kChunk;
+  int* clipped_source = clipped + kChunk;
+  int* cut = clipped_source + kChunk;
+  double* mu_lane = scratch.buf.data();
+  double* clipped_mu = mu_lane + kChunk;
+  double* clipped_out = clipped_mu + kChunk;  // four per lane
+  double* clipped_bad = clipped_out + 4 * kChunk;
   std::size_t scalar = 0;
   for (std::size_t start = 0; start < idx.size(); start += kChunk) {
     const std::size_t m = std::min(kChunk, idx.size() - start);
@@ -374,55 +443,52 @@ std::size_t HarmonicSourceBatch(const SourcePanelSet& set, std::span<const int> 
 #pragma omp simd
     for (std::size_t k = 0; k < m; ++k) {
       const int j = id[start + k];
-      const double mu_j = mu_lane[k], B = Bv[j], B2 = B * B;
       const LaneTriangle T = LocalTriangle(v, j, px, py, pz);
-      const double x0 = T.x0, y0 = T.y0, x1 = T.x1, y1 = T.y1, x2 = T.x2, y2 = T.y2, h = T.h;
-      const double r0 = T.r0, r1 = T.r1, r2 = T.r2, R0 = T.R0, R1 = T.R1, R2 = T.R2, s = T.s;
-      const bool inside = T.inside;
-      const double area2 = T.area2;
-      int flag = inside && area2 != 0 && hsv[j] > 0 ? 0 : 1;
-      double Ax = 0, Ay = 0, angle = 0, aF1 = 0, aFm1 = 0, nxFm1 = 0, nyFm1 = 0;
-      Edge<true>(x0, y0, R0, x1, y1, R1, h, s, Ax, Ay, angle, flag, aF1, aFm1, nxFm1, nyFm1);
-      Edge<true>(x1, y1, R1, x2, y2, R2, h, s, Ax, Ay, angle, flag, aF1, aFm1, nxFm1, nyFm1);
-      Edge<true>(x2, y2, R2, x0, y0, R0, h, s, Ax, Ay, angle, flag, aF1, aFm1, nxFm1, nyFm1);
-      // Local moments (TriangleSourceMoments), then the frame's scale J.
-      const double hH3 = -angle, J = Jv[j], hn = hH3 * hsv[j];
-      const double H1 = aF1 + h * hH3;
-      const double Hm1 = (aFm1 - h * h * H1) / 3;
-      const double m_xi = nxFm1, m_eta = -nyFm1;
-      const double gHx = J * (-Ax * g1x[j] + Ay * g2x[j] + hn * nx[j]);
-      const double gHy = J * (-Ax * g1y[j] + Ay * g2y[j] + hn * ny[j]);
-      const double gHz = J * (-Ax * g1z[j] + Ay * g2z[j] + hn * nz[j]);
-      const double hsafe = hsv[j] > 0 ? hsv[j] : 1.0;
-      const double hnD = -h / hsafe * H1, iq = iqv[j];  // n·(Q - P) H1; ConormalStep = (-B² n_x, n_y, n_z)/q
-      const double Dx = J * (m_xi * e1x[j] + m_eta * e2x[j] - hnD * B2 * nx[j] * iq);
-      const double Dy = J * (m_xi * e1y[j] + m_eta * e2y[j] + hnD * ny[j] * iq);
-      const double Dz = J * (m_xi * e1z[j] + m_eta * e2z[j] + hnD * nz[j] * iq);
-      // C at the centroid, and the estimate of the linear fit's error (HarmonicSourceGradient).
-      const double qx = px - (ax[j] + bx[j] + cx[j]) / 3, qy = py - (ay[j] + by[j] + cy[j]) / 3,
-                   qz = pz - (az[j] + bz[j] + cz[j]) / 3;
-      const double s_c = qx * qx - B2 * (qy * qy + qz * qz);
-      const double spread = std::max(std::max(std::abs(r0 - s_c), std::abs(r1 - s_c)), std::abs(r2 - s_c));
-      const double s_min = std::min(std::min(s_c, r0), std::min(r1, r2));
-      const double mu2 = mu_j * mu_j, z = mu2 * s_c, z_min = mu2 * std::max(s_min, 0.0);
-      const double estimate = mu2 * mu2 / (12 + 4 * z_min) * spread * spread / 8;
-      flag |= (mu_j != 0 && may_split && estimate > tol) || !(std::abs(z) < 0.5) ? 1 : 0;
-      double f = t[kTerms - 1], f1 = (kTerms - 1) * t[kTerms - 1], f2 = (kTerms - 1) * (kTerms - 2) * t[kTerms - 1];
-#pragma GCC unroll 16
-      for (int n = kTerms - 2; n >= 0; --n) {  // unrolled whole, so that the lane loop vectorises
-        f = f * z + t[n];
-        f1 = n >= 1 ? f1 * z + n * t[n] : f1;
-        f2 = n >= 2 ? f2 * z + n * (n - 1) * t[n] : f2;
-      }
-      const double c0 = f, c1 = mu2 * f1, c2 = mu2 * mu2 * f2;
-      const double Hs = J * H1, Hms = J * Hm1;
-      const double w0 = c0 - c1 * s_c, w2 = c2 * (Hms - s_c * Hs);
-      psi[start + k] = w0 * Hs + c1 * Hms;
-      // ∇H_-1 = -G D, ∇s_c / 2 = G (P - Q_c), G = diag(1, -B², -B²)
-      grad[3 * (start + k)] = w0 * gHx - c1 * Dx + 2 * w2 * qx;
-      grad[3 * (start + k) + 1] = w0 * gHy + c1 * B2 * Dy - 2 * w2 * B2 * qy;
-      grad[3 * (start + k) + 2] = w0 * gHz + c1 * B2 * Dz - 2 * w2 * B2 * qz;
+      int flag = T.inside && T.area2 != 0 && hsv[j] > 0 ? 0 : 1;
+      MomentSums e;
+      Edge<true>(T.x0, T.y0, T.R0, T.x1, T.y1, T.R1, T.h, T.s, e.Ax, e.Ay, e.angle, flag, e.aF1, e.aFm1, e.nxFm1,
+                 e.nyFm1);
+      Edge<true>(T.x1, T.y1, T.R1, T.x2, T.y2, T.R2, T.h, T.s, e.Ax, e.Ay, e.angle, flag, e.aF1, e.aFm1, e.nxFm1,
+                 e.nyFm1);
+      Edge<true>(T.x2, T.y2, T.R2, T.x0, T.y0, T.R0, T.h, T.s, e.Ax, e.Ay, e.angle, flag, e.aF1, e.aFm1, e.nxFm1,
+                 e.nyFm1);
+      const double more = HarmonicFromSums(v, j, T, e, px, py, pz, mu_lane[k], tol, may_split, psi[start + k],
+                                           grad[3 * (start + k)], grad[3 * (start + k) + 1], grad[3 * (start + k) + 2]);
+      flag |= more > 0 ? 1 : 0;
       bad[k] = flag;
+      cut[k] = T.inside ? 0 : 1;  // one condition per select: the loop keeps double-sized lanes
+    }
+    // The lanes the cone clips, again over SIMD lanes with the crossings found (ClippedEdge).
+    std::size_t nc = 0;
+    for (std::size_t k = 0; k < m; ++k)
+      if (bad[k] && cut[k]) {
+        clipped_source[nc] = id[start + k];
+        clipped_mu[nc] = mu_lane[k];
+        clipped[nc++] = static_cast<int>(k);
+      }
+#pragma omp simd
+    for (std::size_t c = 0; c < nc; ++c) {
+      const int j = clipped_source[c];
+      const LaneTriangle T = LocalTriangle(v, j, px, py, pz);
+      double flag = T.area2 != 0 ? 0.0 : 1.0;
+      flag = hsv[j] > 0 ? flag : 1.0;
+      MomentSums e;
+      ClippedEdge<true>(T.x0, T.y0, T.r0, T.x1, T.y1, T.r1, T.h, T.s, e.Ax, e.Ay, e.angle, flag, e.aF1, e.aFm1, e.nxFm1,
+                        e.nyFm1);
+      ClippedEdge<true>(T.x1, T.y1, T.r1, T.x2, T.y2, T.r2, T.h, T.s, e.Ax, e.Ay, e.angle, flag, e.aF1, e.aFm1, e.nxFm1,
+                        e.nyFm1);
+      ClippedEdge<true>(T.x2, T.y2, T.r2, T.x0, T.y0, T.r0, T.h, T.s, e.Ax, e.Ay, e.angle, flag, e.aF1, e.aFm1, e.nxFm1,
+                        e.nyFm1);
+      e.angle = T.h != 0 ? e.angle : 0.0;
+      const double more = HarmonicFromSums(v, j, T, e, px, py, pz, clipped_mu[c], tol, may_split, clipped_out[4 * c],
+                                           clipped_out[4 * c + 1], clipped_out[4 * c + 2], clipped_out[4 * c + 3]);
+      clipped_bad[c] = std::max(flag, more);
+    }
+    for (std::size_t c = 0; c < nc; ++c) {
+      const std::size_t k = static_cast<std::size_t>(clipped[c]);
+      bad[k] = clipped_bad[c] != 0 ? 2 : 0;
+      psi[start + k] = clipped_out[4 * c];
+      for (int d = 0; d < 3; ++d) grad[3 * (start + k) + d] = clipped_out[4 * c + 1 + d];
     }
     triangles += m;
     for (std::size_t k = 0; k < m; ++k) {

@@ -46,14 +46,17 @@ double PotentialScale(const SupersonicPanelFrame& f, const Point3& a, const Poin
 }
 
 // Random subinclined triangles upstream of P = (0, 0, 0) at distances that put some fully in
-// its cone, some across its Mach cone and some outside.
-Case RandomCase(double M, unsigned seed, int n, bool near_sonic_edges) {
+// its cone, some across its Mach cone and some outside; with `straddle`, triangles about P itself,
+// whose vertices also lie downstream (in the downstream nappe, where R² > 0 outside the DoD), as
+// a mesh's neighbours of a control point do.
+Case RandomCase(double M, unsigned seed, int n, bool near_sonic_edges, bool straddle = false) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> U(-1, 1);
   const double B = std::sqrt(M * M - 1);
   Case c{SourcePanelSet(B), {}, {}, {}, {}, {}};
   while (static_cast<int>(c.set.size()) < n) {
-    const Point3 o{-3 - 2 * U(rng), 1.2 * U(rng) / B * 3, 1.2 * U(rng) / B * 3};
+    const Point3 o = straddle ? Point3{0.3 * U(rng), 0.3 * U(rng) / B, 0.3 * U(rng) / B}
+                              : Point3{-3 - 2 * U(rng), 1.2 * U(rng) / B * 3, 1.2 * U(rng) / B * 3};
     Point3 a{o.x + 0.3 * U(rng), o.y + 0.3 * U(rng), o.z + 0.3 * U(rng)};
     Point3 b{o.x + 0.3 * U(rng), o.y + 0.3 * U(rng), o.z + 0.3 * U(rng)};
     Point3 d{o.x + 0.3 * U(rng), o.y + 0.3 * U(rng), o.z + 0.3 * U(rng)};
@@ -72,12 +75,30 @@ Case RandomCase(double M, unsigned seed, int n, bool near_sonic_edges) {
   return c;
 }
 
+// The pairs whose triangle P's Mach cone cuts: some vertices inside it, some not.
+std::size_t CountClipped(const Case& c, const Point3& p) {
+  std::size_t n = 0;
+  for (const int j : c.idx) {
+    const auto& t = c.triangles[static_cast<std::size_t>(j)];
+    const LocalPosition loc = ToLocal(c.frames[static_cast<std::size_t>(j)], t[0], t[1], t[2], p);
+    bool in = false, out = false;
+    for (const LocalPoint2& q : loc.v) {
+      const bool inside = q.xi < 0 && q.xi * q.xi - q.eta * q.eta - loc.h * loc.h > 0;
+      in = in || inside;
+      out = out || !inside;
+    }
+    n += in && out ? 1 : 0;
+  }
+  return n;
+}
+
 TEST(SourceGradientBatch, EqualsTheScalarKernelPairByPair) {
   std::size_t vector_pairs = 0, total = 0, scalar_generic = 0, clipped_generic = 0;
   double worst = 0;
   for (double M : {1.2, 2.0, 6.0, 20.0})
-    for (bool near_sonic : {false, true}) {
-      Case c = RandomCase(M, 7 + static_cast<unsigned>(M), 700, near_sonic);
+    for (int family : {0, 1, 2}) {
+      const bool near_sonic = family == 1;
+      Case c = RandomCase(M, 7 + static_cast<unsigned>(M), 700, near_sonic, family == 2);
       std::vector<double> simd(3 * c.idx.size()), ref(3 * c.idx.size());
       SourceBatchScratch scratch;
       const Point3 p{0, 0, 0};
@@ -96,18 +117,7 @@ TEST(SourceGradientBatch, EqualsTheScalarKernelPairByPair) {
       total += c.idx.size();
       if (!near_sonic) {
         scalar_generic += scalar;
-        for (std::size_t k = 0; k < c.idx.size(); ++k) {  // triangles that P's Mach cone cuts
-          const int j = c.idx[k];
-          const auto& t = c.triangles[static_cast<std::size_t>(j)];
-          const LocalPosition loc = ToLocal(c.frames[static_cast<std::size_t>(j)], t[0], t[1], t[2], p);
-          bool in = false, out = false;
-          for (const LocalPoint2& q : loc.v) {
-            const bool inside = q.xi < 0 && q.xi * q.xi - q.eta * q.eta - loc.h * loc.h > 0;
-            in = in || inside;
-            out = out || !inside;
-          }
-          clipped_generic += in && out ? 1 : 0;
-        }
+        clipped_generic += CountClipped(c, p);
       }
     }
   RecordProperty("worst_relative_difference", std::to_string(worst));
@@ -123,12 +133,13 @@ TEST(SourceGradientBatch, EqualsTheScalarKernelPairByPair) {
 }
 
 TEST(HarmonicSourceBatch, EqualsTheScalarKernelPairByPair) {
-  std::size_t vector_pairs = 0, total = 0;
+  std::size_t vector_pairs = 0, total = 0, scalar_generic = 0, clipped_generic = 0;
   double worst = 0;
   for (double M : {1.2, 2.0, 6.0, 20.0})
-    for (bool near_sonic : {false, true})
+    for (int family : {0, 1, 2})
       for (double mu : {0.0, 0.02, 0.1, 0.25}) {
-        Case c = RandomCase(M, 11 + static_cast<unsigned>(M), 500, near_sonic);
+        const bool near_sonic = family == 1;
+        Case c = RandomCase(M, 11 + static_cast<unsigned>(M), 500, near_sonic, family == 2);
         std::vector<double> mu_of(c.idx.size());  // per source: as the source-Mach assembly passes them
         for (std::size_t k = 0; k < mu_of.size(); ++k) mu_of[k] = mu * (0.5 + static_cast<double>(k % 7) / 6);
         for (const double* per_source :
@@ -158,9 +169,19 @@ TEST(HarmonicSourceBatch, EqualsTheScalarKernelPairByPair) {
           }
           vector_pairs += n - scalar;
           total += n;
+          if (mu == 0 && !near_sonic && per_source == nullptr) {  // nothing to subdivide
+            scalar_generic += scalar;
+            clipped_generic += CountClipped(c, p);
+          }
         }
       }
   std::printf("worst relative difference %.3g, %zu of %zu pairs vectorised\n", worst, vector_pairs, total);
+  std::printf("%zu of %zu pairs that the cone clips (mu 0, no near-sonic edges) left to the scalar kernel\n",
+              scalar_generic, clipped_generic);
+  // The moments leave edges with |b| < 1e-2 to the scalar kernel (inside or clipped; a few per cent of
+  // these random triangles): the clipped pairs themselves are vectorised.
+  EXPECT_GT(clipped_generic, 200u);
+  EXPECT_LE(scalar_generic, clipped_generic / 10);
   // Both paths are exercised (these random triangles are large for their distance, so many need
   // subdivision at the larger μ; the assembly's pairs are mostly vectorised).
   EXPECT_GT(vector_pairs, total / 10);
