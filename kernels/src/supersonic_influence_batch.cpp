@@ -14,6 +14,7 @@ __attribute__((simd("notinbranch"), const)) double sin(double) noexcept;
 #include <cmath>
 #include <numbers>
 
+#include "harmonic_subdivision.h"
 #include "hypan/kernels/point3_ops.h"
 #include "hypan/kernels/supersonic_influence_batch.h"
 
@@ -77,6 +78,7 @@ struct SourcePanelArrays {
 namespace {
 
 constexpr std::size_t kChunk = 128;
+constexpr std::size_t kSubStride = 16;  // doubles per sub-triangle in SourceBatchScratch::sub
 
 // One source's vertices in P's local frame (ξ = Ge1·(Q - P), η = -Ge2·(Q - P)), its h, the
 // vertices' R², and whether the triangle lies strictly inside P's upstream cone (with a margin: no
@@ -85,12 +87,15 @@ struct LaneTriangle {
   double x0, y0, x1, y1, x2, y2, h, r0, r1, r2, R0, R1, R2, area2, s;
   bool inside;
 };
-inline __attribute__((always_inline)) LaneTriangle LocalTriangle(const SourcePanelArrays& v, int j, double px,
-                                                                 double py, double pz) {
+// The same for a triangle (a, b, c) in source j's plane and frame (a sub-triangle of it).
+inline __attribute__((always_inline)) LaneTriangle LocalTriangleAt(const SourcePanelArrays& v, int j, double ax,
+                                                                   double ay, double az, double bx, double by,
+                                                                   double bz, double cx, double cy, double cz,
+                                                                   double px, double py, double pz) {
   LaneTriangle t;
-  const double dax = v.ax[j] - px, day = v.ay[j] - py, daz = v.az[j] - pz;
-  const double dbx = v.bx[j] - px, dby = v.by[j] - py, dbz = v.bz[j] - pz;
-  const double dcx = v.cx[j] - px, dcy = v.cy[j] - py, dcz = v.cz[j] - pz;
+  const double dax = ax - px, day = ay - py, daz = az - pz;
+  const double dbx = bx - px, dby = by - py, dbz = bz - pz;
+  const double dcx = cx - px, dcy = cy - py, dcz = cz - pz;
   t.x0 = v.g1x[j] * dax + v.g1y[j] * day + v.g1z[j] * daz, t.y0 = -(v.g2x[j] * dax + v.g2y[j] * day + v.g2z[j] * daz);
   t.x1 = v.g1x[j] * dbx + v.g1y[j] * dby + v.g1z[j] * dbz, t.y1 = -(v.g2x[j] * dbx + v.g2y[j] * dby + v.g2z[j] * dbz);
   t.x2 = v.g1x[j] * dcx + v.g1y[j] * dcy + v.g1z[j] * dcz, t.y2 = -(v.g2x[j] * dcx + v.g2y[j] * dcy + v.g2z[j] * dcz);
@@ -105,6 +110,11 @@ inline __attribute__((always_inline)) LaneTriangle LocalTriangle(const SourcePan
   t.area2 = (t.x1 - t.x0) * (t.y2 - t.y0) - (t.y1 - t.y0) * (t.x2 - t.x0);
   t.s = t.area2 < 0 ? -1.0 : 1.0;
   return t;
+}
+inline __attribute__((always_inline)) LaneTriangle LocalTriangle(const SourcePanelArrays& v, int j, double px,
+                                                                 double py, double pz) {
+  return LocalTriangleAt(v, j, v.ax[j], v.ay[j], v.az[j], v.bx[j], v.by[j], v.bz[j], v.cx[j], v.cy[j], v.cz[j], px, py,
+                         pz);
 }
 
 // One edge (x1, y1) -> (x2, y2) of a triangle with orientation s (+1 counter-clockwise), both
@@ -180,8 +190,8 @@ constexpr double kClippedEdgeMinB = 1e-3;
 template <bool kMoments>
 inline __attribute__((always_inline)) void ClippedEdge(double x1, double y1, double r1, double x2, double y2, double r2,
                                                        double h, double s, double& ax, double& ay, double& angle,
-                                                       double& bad, double& aF1, double& aFm1, double& nxFm1,
-                                                       double& nyFm1) {
+                                                       double& bad, double& touched, double& aF1, double& aFm1,
+                                                       double& nxFm1, double& nyFm1) {
   // Conditions are carried as 0/1 doubles (I): a select of one boolean on another, which && and
   // || produce here, keeps GCC from vectorising the loop.
   auto I = [](bool c) { return c ? 1.0 : 0.0; };
@@ -240,9 +250,12 @@ inline __attribute__((always_inline)) void ClippedEdge(double x1, double y1, dou
   const double F1raw = use_series > 0 ? series : (b > 0 ? at : lval);
   const double log_form_bad = I(b < 0) * (1 - use_atanh) * (1 - I(num > 0) * I(den > 0));
   const double near_sonic = kMoments ? I(!(std::abs(b) >= kMomentClosedFormMinB)) : 0.0;
-  const double invalid = std::max(std::max(std::max(I(!(L > 0)), 1 - lform), near_sonic),
-                                  std::max(std::max(I(pieces > 1.5), log_form_bad), I(!(std::abs(F1raw) < 1e300))));
+  // An edge with no piece in the DoD adds nothing, whatever its forms would give.
+  const double invalid = std::max(
+      std::max(I(!(L > 0)), 1 - lform),
+      std::max(I(pieces > 1.5), one * std::max(std::max(near_sonic, log_form_bad), I(!(std::abs(F1raw) < 1e300)))));
   bad = std::max(bad, invalid);
+  touched = std::max(touched, one);
   const double F1 = one > 0 ? F1raw : 0.0;
   ax += nx * F1;
   ay += ny * F1;
@@ -318,9 +331,9 @@ std::size_t SourceGradientBatch(const SourcePanelSet& set, std::span<const int> 
       const LaneTriangle T = LocalTriangle(v, j, px, py, pz);
       double flag = 0, Ax = 0, Ay = 0, angle = 0;  // all double: the loop vectorises in one mode
       double u = 0;                                // no moments
-      ClippedEdge<false>(T.x0, T.y0, T.r0, T.x1, T.y1, T.r1, T.h, T.s, Ax, Ay, angle, flag, u, u, u, u);
-      ClippedEdge<false>(T.x1, T.y1, T.r1, T.x2, T.y2, T.r2, T.h, T.s, Ax, Ay, angle, flag, u, u, u, u);
-      ClippedEdge<false>(T.x2, T.y2, T.r2, T.x0, T.y0, T.r0, T.h, T.s, Ax, Ay, angle, flag, u, u, u, u);
+      ClippedEdge<false>(T.x0, T.y0, T.r0, T.x1, T.y1, T.r1, T.h, T.s, Ax, Ay, angle, flag, u, u, u, u, u);
+      ClippedEdge<false>(T.x1, T.y1, T.r1, T.x2, T.y2, T.r2, T.h, T.s, Ax, Ay, angle, flag, u, u, u, u, u);
+      ClippedEdge<false>(T.x2, T.y2, T.r2, T.x0, T.y0, T.r0, T.h, T.s, Ax, Ay, angle, flag, u, u, u, u, u);
       const double hH3 = T.h != 0 ? -angle : 0.0, J = Jv[j], hn = hH3 * hsv[j];
       clipped_grad[3 * c] = J * (-Ax * g1x[j] + Ay * g2x[j] + hn * nx[j]);
       clipped_grad[3 * c + 1] = J * (-Ax * g1y[j] + Ay * g2y[j] + hn * ny[j]);
@@ -360,14 +373,16 @@ void SourceGradientBatchScalar(const SourcePanelSet& set, std::span<const int> i
 // The sums of a triangle's edge terms with moments (Edge<true>, ClippedEdge<true>).
 struct MomentSums {
   double Ax = 0, Ay = 0, angle = 0, aF1 = 0, aFm1 = 0, nxFm1 = 0, nyFm1 = 0;
+  double touched = 1;  // 0: no edge has a part in the DoD (ClippedEdge), and the pair adds nothing
 };
 
 // One pair's harmonic Ψ and ∇Ψ from its edge sums: the local moments (TriangleSourceMoments), the
-// frame's scale J and C(μ² R²) linearised about the centroid (HarmonicSourceGradient). Returns 1
-// where the scalar kernel must take the pair (the linear fit's error above tolerance, or the
-// centroid beyond the series' range), else 0.
+// frame's scale J and C(μ² R²) linearised about the centroid Q_c (HarmonicSourceGradient),
+// (qx, qy, qz) = P - Q_c. Returns 1 where the lanes cannot take the pair (the linear fit's error
+// above tolerance with `may_split`: it is split; or R² < 0 at the centroid with |z| >= 1/2, where C
+// is a cosh), else 0.
 inline __attribute__((always_inline)) double HarmonicFromSums(const SourcePanelArrays& v, int j, const LaneTriangle& T,
-                                                              const MomentSums& e, double px, double py, double pz,
+                                                              const MomentSums& e, double qx, double qy, double qz,
                                                               double mu_j, double tol, bool may_split, double& psi,
                                                               double& gx, double& gy, double& gz) {
   constexpr int kTerms = kCosOfRootTerms;
@@ -385,9 +400,8 @@ inline __attribute__((always_inline)) double HarmonicFromSums(const SourcePanelA
   const double Dx = J * (m_xi * v.e1x[j] + m_eta * v.e2x[j] - hnD * B2 * v.nx[j] * iq);
   const double Dy = J * (m_xi * v.e1y[j] + m_eta * v.e2y[j] + hnD * v.ny[j] * iq);
   const double Dz = J * (m_xi * v.e1z[j] + m_eta * v.e2z[j] + hnD * v.nz[j] * iq);
-  // C at the centroid, and the estimate of the linear fit's error (HarmonicSourceGradient).
-  const double qx = px - (v.ax[j] + v.bx[j] + v.cx[j]) / 3, qy = py - (v.ay[j] + v.by[j] + v.cy[j]) / 3,
-               qz = pz - (v.az[j] + v.bz[j] + v.cz[j]) / 3;
+  // C at the centroid (P - Q_c = (qx, qy, qz)), and the estimate of the linear fit's error
+  // (HarmonicSourceGradient).
   const double s_c = qx * qx - B2 * (qy * qy + qz * qz);
   const double spread = std::max(std::max(std::abs(T.r0 - s_c), std::abs(T.r1 - s_c)), std::abs(T.r2 - s_c));
   const double s_min = std::min(std::min(s_c, T.r0), std::min(T.r1, T.r2));
@@ -400,6 +414,16 @@ inline __attribute__((always_inline)) double HarmonicFromSums(const SourcePanelA
     f1 = n >= 1 ? f1 * z + n * t[n] : f1;
     f2 = n >= 2 ? f2 * z + n * (n - 1) * t[n] : f2;
   }
+  // Beyond the series (z >= 1/2) C = cos r, C' = -sin r / (2r), C'' = (sin r - r cos r) / (4r³),
+  // r = √z (EvaluateCosOfRoot), by libmvec's cos and sin on every lane, then selected. z <= -1/2
+  // (cosh) is left to the scalar kernel.
+  const bool trig = z >= 0.5;
+  // sin r as cos(r - π/2): GCC would fuse cos and sin of one argument into a sincos that does not
+  // vectorise (the absolute error, ~1e-16, is the round-off of r itself).
+  const double r = std::sqrt(trig ? z : 1.0), cr = cos(r), sr = cos(r - std::numbers::pi / 2);
+  f = trig ? cr : f;
+  f1 = trig ? -sr / (2 * r) : f1;
+  f2 = trig ? (sr - r * cr) / (4 * r * r * r) : f2;
   const double c0 = f, c1 = mu2 * f1, c2 = mu2 * mu2 * f2;
   const double Hs = J * H1, Hms = J * Hm1;
   const double w0 = c0 - c1 * s_c, w2 = c2 * (Hms - s_c * Hs);
@@ -409,7 +433,7 @@ inline __attribute__((always_inline)) double HarmonicFromSums(const SourcePanelA
   gy = w0 * gHy + c1 * B2 * Dy - 2 * w2 * B2 * qy;
   gz = w0 * gHz + c1 * B2 * Dz - 2 * w2 * B2 * qz;
   const double split = mu_j != 0 && may_split && estimate > tol ? 1.0 : 0.0;
-  return std::max(split, std::abs(z) < 0.5 ? 0.0 : 1.0);
+  return std::max(split, z > -0.5 || e.touched == 0 ? 0.0 : 1.0);
 }
 
 std::size_t HarmonicSourceBatch(const SourcePanelSet& set, std::span<const int> idx, const Point3& p, double mu,
@@ -425,12 +449,15 @@ std::size_t HarmonicSourceBatch(const SourcePanelSet& set, std::span<const int> 
   // Per chunk: each lane's μ (loaded before the lane loop, which then vectorises), whether it needs
   // more than the first pass and whether the cone cuts it; the clipped lanes' positions, sources,
   // μ, results (Ψ, ∇Ψ) and flags.
-  scratch.fallback.assign(4 * kChunk, 0);
+  scratch.fallback.assign(7 * kChunk, 0);
   scratch.buf.assign(7 * kChunk, mu);
+  std::vector<double>& sub = scratch.sub;  // per sub-triangle: a, b, c, μ, then Ψ, ∇Ψ and its flag
+  std::vector<int>& sub_source = scratch.sub_index;
   int* bad = scratch.fallback.data();
   int* clipped = bad + kChunk;
   int* clipped_source = clipped + kChunk;
   int* cut = clipped_source + kChunk;
+  int* split_pair = cut + kChunk;  // three per split pair: its lane, first sub-triangle, count
   double* mu_lane = scratch.buf.data();
   double* clipped_mu = mu_lane + kChunk;
   double* clipped_out = clipped_mu + kChunk;  // four per lane
@@ -452,8 +479,10 @@ std::size_t HarmonicSourceBatch(const SourcePanelSet& set, std::span<const int> 
                  e.nyFm1);
       Edge<true>(T.x2, T.y2, T.R2, T.x0, T.y0, T.R0, T.h, T.s, e.Ax, e.Ay, e.angle, flag, e.aF1, e.aFm1, e.nxFm1,
                  e.nyFm1);
-      const double more = HarmonicFromSums(v, j, T, e, px, py, pz, mu_lane[k], tol, may_split, psi[start + k],
-                                           grad[3 * (start + k)], grad[3 * (start + k) + 1], grad[3 * (start + k) + 2]);
+      const double more =
+          HarmonicFromSums(v, j, T, e, px - (v.ax[j] + v.bx[j] + v.cx[j]) / 3, py - (v.ay[j] + v.by[j] + v.cy[j]) / 3,
+                           pz - (v.az[j] + v.bz[j] + v.cz[j]) / 3, mu_lane[k], tol, may_split, psi[start + k],
+                           grad[3 * (start + k)], grad[3 * (start + k) + 1], grad[3 * (start + k) + 2]);
       flag |= more > 0 ? 1 : 0;
       bad[k] = flag;
       cut[k] = T.inside ? 0 : 1;  // one condition per select: the loop keeps double-sized lanes
@@ -473,15 +502,18 @@ std::size_t HarmonicSourceBatch(const SourcePanelSet& set, std::span<const int> 
       double flag = T.area2 != 0 ? 0.0 : 1.0;
       flag = hsv[j] > 0 ? flag : 1.0;
       MomentSums e;
-      ClippedEdge<true>(T.x0, T.y0, T.r0, T.x1, T.y1, T.r1, T.h, T.s, e.Ax, e.Ay, e.angle, flag, e.aF1, e.aFm1, e.nxFm1,
-                        e.nyFm1);
-      ClippedEdge<true>(T.x1, T.y1, T.r1, T.x2, T.y2, T.r2, T.h, T.s, e.Ax, e.Ay, e.angle, flag, e.aF1, e.aFm1, e.nxFm1,
-                        e.nyFm1);
-      ClippedEdge<true>(T.x2, T.y2, T.r2, T.x0, T.y0, T.r0, T.h, T.s, e.Ax, e.Ay, e.angle, flag, e.aF1, e.aFm1, e.nxFm1,
-                        e.nyFm1);
+      e.touched = 0;
+      ClippedEdge<true>(T.x0, T.y0, T.r0, T.x1, T.y1, T.r1, T.h, T.s, e.Ax, e.Ay, e.angle, flag, e.touched, e.aF1,
+                        e.aFm1, e.nxFm1, e.nyFm1);
+      ClippedEdge<true>(T.x1, T.y1, T.r1, T.x2, T.y2, T.r2, T.h, T.s, e.Ax, e.Ay, e.angle, flag, e.touched, e.aF1,
+                        e.aFm1, e.nxFm1, e.nyFm1);
+      ClippedEdge<true>(T.x2, T.y2, T.r2, T.x0, T.y0, T.r0, T.h, T.s, e.Ax, e.Ay, e.angle, flag, e.touched, e.aF1,
+                        e.aFm1, e.nxFm1, e.nyFm1);
       e.angle = T.h != 0 ? e.angle : 0.0;
-      const double more = HarmonicFromSums(v, j, T, e, px, py, pz, clipped_mu[c], tol, may_split, clipped_out[4 * c],
-                                           clipped_out[4 * c + 1], clipped_out[4 * c + 2], clipped_out[4 * c + 3]);
+      const double more =
+          HarmonicFromSums(v, j, T, e, px - (v.ax[j] + v.bx[j] + v.cx[j]) / 3, py - (v.ay[j] + v.by[j] + v.cy[j]) / 3,
+                           pz - (v.az[j] + v.bz[j] + v.cz[j]) / 3, clipped_mu[c], tol, may_split, clipped_out[4 * c],
+                           clipped_out[4 * c + 1], clipped_out[4 * c + 2], clipped_out[4 * c + 3]);
       clipped_bad[c] = std::max(flag, more);
     }
     for (std::size_t c = 0; c < nc; ++c) {
@@ -491,8 +523,7 @@ std::size_t HarmonicSourceBatch(const SourcePanelSet& set, std::span<const int> 
       for (int d = 0; d < 3; ++d) grad[3 * (start + k) + d] = clipped_out[4 * c + 1 + d];
     }
     triangles += m;
-    for (std::size_t k = 0; k < m; ++k) {
-      if (!bad[k]) continue;
+    auto scalar_pair = [&](std::size_t k) {
       const int j = id[start + k];
       const HarmonicSourceIntegral r = HarmonicSourceGradient(S.frames_[j], S.a_[j], S.b_[j], S.c_[j], p, false,
                                                               mu_of_source ? mu_of_source[j] : mu, options);
@@ -502,6 +533,81 @@ std::size_t HarmonicSourceBatch(const SourcePanelSet& set, std::span<const int> 
       grad[3 * (start + k) + 2] = r.grad.z;
       triangles += static_cast<std::size_t>(r.triangles) - 1;
       ++scalar;
+    };
+    // Pairs that the error estimate splits: their sub-triangles, the scalar kernel's in its order
+    // (detail::ForEachHarmonicSubTriangle), run over SIMD lanes and summed back per pair.
+    std::size_t nsplit = 0, nsub = 0;
+    sub.clear();
+    sub_source.clear();
+    for (std::size_t k = 0; k < m; ++k) {
+      if (!bad[k]) continue;
+      const int j = id[start + k];
+      const double mu_j = mu_of_source ? mu_of_source[j] : mu;
+      if (may_split && mu_j != 0 && hsv[j] > 0) {
+        const std::size_t first = nsub;
+        detail::ForEachHarmonicSubTriangle(S.a_[j], S.b_[j], S.c_[j], p, v.B[j], false, mu_j, options,
+                                           [&](const detail::SubTriangle& t, const Point3&, double) {
+                                             sub.insert(sub.end(), {t.a.x, t.a.y, t.a.z, t.b.x, t.b.y, t.b.z, t.c.x,
+                                                                    t.c.y, t.c.z, mu_j, 0, 0, 0, 0, 0, 0});
+                                             sub_source.push_back(j);
+                                             ++nsub;
+                                           });
+        if (nsub - first > 1) {
+          split_pair[3 * nsplit] = static_cast<int>(k);
+          split_pair[3 * nsplit + 1] = static_cast<int>(first);
+          split_pair[3 * nsplit++ + 2] = static_cast<int>(nsub - first);
+          continue;
+        }
+        nsub = first;  // not split: the lane pass failed it for another reason
+        sub.resize(kSubStride * first);
+        sub_source.resize(first);
+      }
+      scalar_pair(k);
+    }
+    double* w = sub.data();
+    const int* ws = sub_source.data();
+#pragma omp simd
+    for (std::size_t q = 0; q < nsub; ++q) {
+      const int j = ws[q];
+      const double* t = w + kSubStride * q;
+      const LaneTriangle T = LocalTriangleAt(v, j, t[0], t[1], t[2], t[3], t[4], t[5], t[6], t[7], t[8], px, py, pz);
+      double flag = T.area2 != 0 ? 0.0 : 1.0;
+      MomentSums e;
+      e.touched = 0;
+      ClippedEdge<true>(T.x0, T.y0, T.r0, T.x1, T.y1, T.r1, T.h, T.s, e.Ax, e.Ay, e.angle, flag, e.touched, e.aF1,
+                        e.aFm1, e.nxFm1, e.nyFm1);
+      ClippedEdge<true>(T.x1, T.y1, T.r1, T.x2, T.y2, T.r2, T.h, T.s, e.Ax, e.Ay, e.angle, flag, e.touched, e.aF1,
+                        e.aFm1, e.nxFm1, e.nyFm1);
+      ClippedEdge<true>(T.x2, T.y2, T.r2, T.x0, T.y0, T.r0, T.h, T.s, e.Ax, e.Ay, e.angle, flag, e.touched, e.aF1,
+                        e.aFm1, e.nxFm1, e.nyFm1);
+      e.angle = T.h != 0 ? e.angle : 0.0;
+      double out_psi, out_x, out_y, out_z;
+      const double more =
+          HarmonicFromSums(v, j, T, e, px - (t[0] + t[3] + t[6]) / 3, py - (t[1] + t[4] + t[7]) / 3,
+                           pz - (t[2] + t[5] + t[8]) / 3, t[9], tol, false, out_psi, out_x, out_y, out_z);
+      w[kSubStride * q + 10] = out_psi;
+      w[kSubStride * q + 11] = out_x;
+      w[kSubStride * q + 12] = out_y;
+      w[kSubStride * q + 13] = out_z;
+      w[kSubStride * q + 14] = std::max(flag, more);
+    }
+    for (std::size_t n = 0; n < nsplit; ++n) {
+      const std::size_t k = static_cast<std::size_t>(split_pair[3 * n]);
+      const std::size_t first = static_cast<std::size_t>(split_pair[3 * n + 1]);
+      const std::size_t count = static_cast<std::size_t>(split_pair[3 * n + 2]);
+      double sum[4] = {0, 0, 0, 0};
+      bool ok = true;
+      for (std::size_t q = first; q < first + count; ++q) {
+        ok = ok && w[kSubStride * q + 14] == 0;
+        for (int d = 0; d < 4; ++d) sum[d] += w[kSubStride * q + 10 + d];
+      }
+      if (!ok) {  // a sub-triangle the lanes cannot take (near-sonic edge, far from the series' range)
+        scalar_pair(k);
+        continue;
+      }
+      psi[start + k] = sum[0];
+      for (int d = 0; d < 3; ++d) grad[3 * (start + k) + d] = sum[1 + d];
+      triangles += count - 1;
     }
   }
   return scalar;

@@ -4,6 +4,8 @@
 // same absolute round-off).
 #include "hypan/kernels/supersonic_influence_batch.h"
 
+#include "hypan/kernels/harmonic_influence.h"
+
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -134,6 +136,7 @@ TEST(SourceGradientBatch, EqualsTheScalarKernelPairByPair) {
 
 TEST(HarmonicSourceBatch, EqualsTheScalarKernelPairByPair) {
   std::size_t vector_pairs = 0, total = 0, scalar_generic = 0, clipped_generic = 0;
+  std::size_t split_generic = 0, scalar_split_generic = 0;
   double worst = 0;
   for (double M : {1.2, 2.0, 6.0, 20.0})
     for (int family : {0, 1, 2})
@@ -153,7 +156,22 @@ TEST(HarmonicSourceBatch, EqualsTheScalarKernelPairByPair) {
           const std::size_t scalar =
               HarmonicSourceBatch(c.set, c.idx, p, mu, per_source, options, psi, grad, triangles, scratch);
           HarmonicSourceBatchScalar(c.set, c.idx, p, mu, per_source, options, psi_ref, grad_ref);
-          EXPECT_GE(triangles, n);
+          // The same sub-triangles as the scalar kernel's, also where the lanes take a split pair.
+          std::size_t ref_triangles = 0, split = 0;
+          for (std::size_t k = 0; k < n; ++k) {
+            const auto j = static_cast<std::size_t>(c.idx[k]);
+            const auto& t = c.triangles[j];
+            const int nt = HarmonicSourceGradient(c.frames[j], t[0], t[1], t[2], p, false,
+                                                  per_source ? per_source[j] : mu, options)
+                               .triangles;
+            ref_triangles += static_cast<std::size_t>(nt);
+            split += nt > 1 ? 1 : 0;
+          }
+          EXPECT_EQ(triangles, ref_triangles);
+          if (!near_sonic) {
+            split_generic += split;
+            scalar_split_generic += mu > 0 ? scalar : 0;
+          }
           for (std::size_t k = 0; k < n; ++k) {
             const double gnorm = c.term_scale[k] + std::abs(grad_ref[3 * k]) + std::abs(grad_ref[3 * k + 1]) +
                                  std::abs(grad_ref[3 * k + 2]);
@@ -182,6 +200,12 @@ TEST(HarmonicSourceBatch, EqualsTheScalarKernelPairByPair) {
   // these random triangles): the clipped pairs themselves are vectorised.
   EXPECT_GT(clipped_generic, 200u);
   EXPECT_LE(scalar_generic, clipped_generic / 10);
+  // Split pairs run their sub-triangles over the lanes: at μ > 0 without near-sonic edges, far
+  // fewer pairs reach the scalar kernel than are split.
+  std::printf("%zu pairs split (no near-sonic edges), %zu pairs at mu > 0 left to the scalar kernel\n", split_generic,
+              scalar_split_generic);
+  EXPECT_GT(split_generic, 1000u);
+  EXPECT_LE(scalar_split_generic, split_generic / 4);
   // Both paths are exercised (these random triangles are large for their distance, so many need
   // subdivision at the larger μ; the assembly's pairs are mostly vectorised).
   EXPECT_GT(vector_pairs, total / 10);

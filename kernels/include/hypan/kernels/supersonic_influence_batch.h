@@ -53,6 +53,8 @@ class SourcePanelSet {
 struct SourceBatchScratch {
   std::vector<double> buf;
   std::vector<int> fallback;
+  std::vector<double> sub;     // the harmonic kernel's sub-triangles of split pairs, and their results
+  std::vector<int> sub_index;  // their sources, and which pair's sub-triangles run where
 };
 
 // ∇_P H1 of panels idx[k] at p into grad[3k .. 3k+2] (x, y, z). P must not lie on any of the
