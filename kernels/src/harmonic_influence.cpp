@@ -10,13 +10,8 @@
 #include "hypan/kernels/point3_ops.h"
 
 namespace hypan::kernels {
-namespace {
 
 using vec::G;
-using vec::GDot;
-using vec::Sub;
-
-}  // namespace
 
 CosOfRoot EvaluateCosOfRoot(double mu, double s) {
   const double mu2 = mu * mu, z = mu2 * s;

@@ -448,7 +448,7 @@ std::size_t HarmonicSourceBatch(const SourcePanelSet& set, std::span<const int> 
   const int* id = idx.data();
   // Per chunk: each lane's μ (loaded before the lane loop, which then vectorises), whether it needs
   // more than the first pass and whether the cone cuts it; the clipped lanes' positions, sources,
-  // μ, results (Ψ, ∇Ψ) and flags.
+  // μ, results (Ψ, ∇Ψ) and flags; each split pair's lane and sub-triangles.
   scratch.fallback.assign(7 * kChunk, 0);
   scratch.buf.assign(7 * kChunk, mu);
   std::vector<double>& sub = scratch.sub;  // per sub-triangle: a, b, c, μ, then Ψ, ∇Ψ and its flag
