@@ -566,6 +566,8 @@ std::size_t HarmonicSourceBatch(const SourcePanelSet& set, std::span<const int> 
     }
     double* w = sub.data();
     const int* ws = sub_source.data();
+    // The clipped pass's sums, written out again: GCC 12 no longer vectorises either loop when
+    // they come from one inline helper (measured with -fopt-info-vec).
 #pragma omp simd
     for (std::size_t q = 0; q < nsub; ++q) {
       const int j = ws[q];
