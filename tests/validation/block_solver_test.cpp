@@ -375,7 +375,7 @@ TEST(BlockSolver, StreamedSolveEqualsTheFactoredOne) {
   }
   // A row that reaches a later block is not the analysed pattern's.
   const auto wrong = [&](BlockTriangularSolver::RowChunk& c) {
-    for (const int r : c.rows) {
+    for ([[maybe_unused]] const int r : c.rows) {  // one entry per row
       c.cols.push_back(static_cast<int>(streamed.Block(streamed.num_blocks() - 1).front()));
       c.values.push_back(1.0);
       c.offsets.push_back(c.cols.size());
