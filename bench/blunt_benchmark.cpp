@@ -1,7 +1,8 @@
 // A blunt body against the same sharp body: a 10-deg cone of length 2 (40 x 32 panels, half body)
 // and the same cone with a spherical cap of radius 0.1, one steady unified case at M 6 end to end
-// (the blunt-face panels found, the unified set-up, assembly, factorisation, one solve and the
-// loads). The target (docs/blunt-bodies.md): the blunt body costs no more than the sharp one.
+// (the blunt-face panels and the rest of their spherical cap found, the unified set-up, assembly,
+// factorisation, one solve and the loads). The target (docs/blunt-bodies.md): the blunt body costs
+// no more than the sharp one.
 #include <benchmark/benchmark.h>
 
 #include "hypan/engine/geometry/bodies.h"
@@ -26,7 +27,9 @@ void BM_BluntVersusSharpCone(benchmark::State& state) {
   std::size_t newtonian = 0;
   for (auto _ : state) {
     SteadyLinearOptions base;
-    base.newtonian = BluntFacePanels(p, ActiveFlags(p, base), mach, 1.4, BluntFaceModel::kModifiedNewtonian);
+    const std::vector<char> active = ActiveFlags(p, base);
+    base.newtonian = BluntFacePanels(p, active, mach, 1.4, BluntFaceModel::kModifiedNewtonian);
+    ExtendOverSphericalCap(p, active, base.newtonian);  // the default spherical_cap = "newtonian"
     base.newtonian_cp_max = NewtonianCpMax(BluntFaceModel::kModifiedNewtonian, mach, 1.4);
     const UnifiedSetup u = PrepareUnified(p, mach, 2.0, base, {}, {}, false);
     const SteadyLinearModel model(p, u.equivalent.mach, u.steady);

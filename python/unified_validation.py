@@ -544,8 +544,42 @@ def blunt_bodies(hypan, out, tmp, md):
     for m in CAP_MACH:
         md.append(f"| {m:g} | " + " | ".join(f"{caps[rn][m]['CN_alpha']:.4f}" for rn in CAP_RADII) + " |")
     md.append("")
+    blunted_ogive_limit(hypan, tmp, md)
     closed_sphere(hypan, tmp, md)
     return worst
+
+
+OGIVE_CAP_RADII = [0.0, 0.01, 0.03, 0.1]  # sphere caps on a 3+4-caliber ogive-cylinder, calibers
+OGIVE_CAP_MACH = [2.0, 3.0, 6.0, 10.0]
+
+
+def blunted_ogive_limit(hypan, tmp, md):
+    """Blunted 3+4-caliber ogive-cylinders: CN_alpha as the cap shrinks, against the sharp body (a
+    limit check), with the default spherical cap and with spherical_cap = "unified"."""
+    rows = {}
+    for rn in OGIVE_CAP_RADII:
+        for cap in ("newtonian", "unified"):
+            job = Path(tmp) / f"blunted-ogive-{rn}-{cap}.toml"
+            kind = f'kind = "blunted-ogive"\nnose_radius = {rn}' if rn > 0 else 'kind = "ogive-cylinder"'
+            job.write_text(f'[body]\n{kind}\ndiameter = 1\nnose_length = 3\ncylinder_length = 4\naxial_panels = 50\n'
+                           'circumferential_panels = 32\nsymmetry = "half"\n'
+                           f'[flow]\nmach = [{", ".join(repr(m) for m in OGIVE_CAP_MACH)}]\n'
+                           f'[method]\nspherical_cap = "{cap}"\n')
+            rows[(rn, cap)] = rows_by_mach(run_job(hypan, job))
+    md += ["Blunted 3+4-caliber tangent-ogive-cylinders (50 x 32 half bodies), CN_alpha per radian on the base area, "
+           "against the sharp body: a **limit** check (as the cap shrinks the answer must tend to the sharp body's). "
+           "Default: the whole spherical cap is Newtonian, so the cap's steep panels below the detachment angle leave "
+           "the linear chain and the automatic choices (steady Euler form, influence Mach numbers) are the sharp "
+           "body's; in brackets `spherical_cap = \"unified\"`, where they stay and decide the choices "
+           "(docs/blunt-bodies.md):", "",
+           "| M | sharp | " + " | ".join(f"r_n = {rn:g} D" for rn in OGIVE_CAP_RADII[1:]) + " |",
+           "|---|---|" + "---|" * (len(OGIVE_CAP_RADII) - 1)]
+    for m in OGIVE_CAP_MACH:
+        sharp = rows[(0.0, "newtonian")][m]["CN_alpha"]
+        cells = [f"{rows[(rn, 'newtonian')][m]['CN_alpha']:.4f} ({pct(rows[(rn, 'newtonian')][m]['CN_alpha'], sharp):+.1f} %; "
+                 f"[{pct(rows[(rn, 'unified')][m]['CN_alpha'], sharp):+.1f} %])" for rn in OGIVE_CAP_RADII[1:]]
+        md.append(f"| {m:g} | {sharp:.4f} | " + " | ".join(cells) + " |")
+    md.append("")
 
 
 SPHERE_MESH = (40, 48)  # rings from the front to the rear point, and around
@@ -574,9 +608,11 @@ def closed_sphere(hypan, tmp, md):
            "defaults: its lee faces downstream beyond the Mach angle and is Newtonian shadow (docs/blunt-bodies.md, "
            "\"The lee of a closed body\"). Drag at alpha 0 against Karr's fit to ballistic-range data "
            "(NASA CR-2765; **independent**, second-hand as docs/blunt-bodies.md says), reported, not guarded here "
-           "(`BluntFaces.ClosedSphereSolvesWithItsLeeInTheNewtonianShadow` guards the band at M >= 4). The shoulder "
-           "between the detachment angle and the equator takes tangent-cone pressures, above Newtonian; at M 1.5-2 the "
-           "linear lee reaches the vacuum limit where the real lee is a separated wake. The last column solves the same "
+           "(`BluntFaces.ClosedSphereSolvesWithItsLeeInTheNewtonianShadow` holds the issue's 3 % at M >= 4 on a 24 x 32 "
+           "sphere). The whole windward hemisphere is Newtonian (the spherical cap below the detachment angle joins "
+           "the blunt faces); the lee between the equator and the shadow's onset is linear expansion near the vacuum "
+           "limit, which stands in for the wake's base pressure; at M 1.5-2 that linear lee is most of the error, "
+           "where the real lee is a separated wake. The last column solves the same "
            "mesh with a strength per triangle (`planar_quads = false`): where the two differ, the lee's linear "
            "solution depends on the discretisation, and the drag there is not to be trusted:", "",
            "| M | CD hypan | Karr's fit | deviation | CD, a strength per triangle |", "|---|---|---|---|---|"]

@@ -21,16 +21,16 @@ namespace {
 
 const std::map<std::string, std::vector<std::string>>& ValidKeys() {
   static const std::map<std::string, std::vector<std::string>> keys{
-      {"body", {"kind", "half_angle_deg", "length", "nose_radius_ratio", "nose_length", "diameter",
-                "cylinder_length", "nose_deflection_deg", "hinge_x", "nose_radius", "axial_panels",
-                "circumferential_panels", "base", "symmetry", "file", "format", "scale", "translate",
-                "rotate_deg"}},
+      {"body",
+       {"kind", "half_angle_deg", "length", "nose_radius_ratio", "nose_length", "diameter", "cylinder_length",
+        "nose_deflection_deg", "hinge_x", "nose_radius", "axial_panels", "circumferential_panels", "base", "symmetry",
+        "file", "format", "scale", "translate", "rotate_deg"}},
       {"flow", {"mach", "alpha_deg", "beta_deg", "k", "gamma"}},
       {"reference", {"area", "length", "moment_center"}},
       {"method",
        {"model", "pressure", "base_pressure", "harmonic_tolerance", "harmonic_max_level", "equivalent_mach",
-        "k_mapping", "rotationality", "min_cone_angle_deg", "steady_euler", "influence_mach", "compressibility_axis", "planar_quads",
-        "boundary_condition", "max_memory_gb", "blunt_faces"}},
+        "k_mapping", "rotationality", "min_cone_angle_deg", "steady_euler", "influence_mach", "compressibility_axis",
+        "planar_quads", "boundary_condition", "max_memory_gb", "blunt_faces", "spherical_cap"}},
       {"motion", {"pivot", "rigid", "modes", "rate_normalization"}},
       {"output", {"cp", "store_cp"}},
   };
@@ -531,6 +531,7 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
     choice("influence_mach", {"auto", "source", "receiver", "mixed"}, job.method.influence_mach);
     choice("boundary_condition", {"tangency", "mass-flux", "radial"}, job.method.boundary_condition);
     choice("blunt_faces", {"modified-newtonian", "newtonian", "none"}, job.method.blunt_faces);
+    choice("spherical_cap", {"newtonian", "unified"}, job.method.spherical_cap);
     if (const auto* n = method->get("compressibility_axis")) {
       if (n->is_array()) {
         job.method.compressibility_direction = Triple(r, *n, "compressibility_axis");

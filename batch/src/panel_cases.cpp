@@ -100,6 +100,7 @@ engine::AnalysisSpec SpecOf(const Job& job, const engine::Panels& panels,
   spec.choose_steady_euler = m.steady_euler == "auto";
   spec.choose_influence_mach = m.influence_mach == "auto";
   spec.blunt_faces = engine::BluntFaceModelOf(m.blunt_faces);
+  spec.newtonian_cap = m.spherical_cap == "newtonian";
   // The compressibility axis (docs/steady-linear.md): the model solves on the panels in axes
   // along it, the free stream and its derivatives mapped there; Cp is a scalar, so the loads
   // integrate on the body panels.

@@ -480,6 +480,8 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
                {"steady_euler", job.method.steady_euler},
                {"influence_mach", job.method.influence_mach},
                {"boundary_condition", job.method.boundary_condition},
+               {"blunt_faces", job.method.blunt_faces},
+               {"spherical_cap", job.method.spherical_cap},
                {"method_choices", MethodChoicesJson(outcome.result.derivatives)},
                {"start_time", started},
                {"end_time", Now()},

@@ -60,9 +60,12 @@ MachPoint::MachPoint(const PanelAnalysis& analysis, double mach)
   base_options_ = spec.steady;
   // The blunt-face (Newtonian) panels at this Mach number: the base options of every model here.
   const BluntFaceModel blunt = spec.blunt_faces;
-  newtonian_ =
-      BluntFacePanels(panels, ActiveFlags(panels, base_options_.passive_components), mach, base_options_.gamma, blunt);
-  const auto count = std::count(newtonian_.begin(), newtonian_.end(), 1);
+  const std::vector<char> body_active = ActiveFlags(panels, base_options_.passive_components);
+  newtonian_ = BluntFacePanels(panels, body_active, mach, base_options_.gamma, blunt);
+  const auto faces = std::count(newtonian_.begin(), newtonian_.end(), 1);
+  SphericalCap cap;
+  if (faces > 0 && spec.newtonian_cap) cap = ExtendOverSphericalCap(panels, body_active, newtonian_);
+  const auto count = faces + static_cast<std::ptrdiff_t>(cap.added);
   if (count == 0) newtonian_.clear();
   base_options_.newtonian = newtonian_;
   // The lee of a blunt body (and any panel facing downstream beyond the Mach angle) in the same
@@ -73,8 +76,13 @@ MachPoint::MachPoint(const PanelAnalysis& analysis, double mach)
     choices_.push_back({"blunt_faces", BluntFaceModelName(blunt),
                         fmt::format("{} panels face the stream beyond the cone detachment half-angle {:.1f} deg at "
                                     "M = {}: Newtonian, Cp_max = {:.4f}",
-                                    count, DetachmentAtMach(mach, base_options_.gamma).half_angle / kDeg, mach,
+                                    faces, DetachmentAtMach(mach, base_options_.gamma).half_angle / kDeg, mach,
                                     base_options_.newtonian_cp_max)});
+    if (cap.added > 0)
+      choices_.back().reason += fmt::format(
+          "; {} more panels on the spherical cap they lie on (radius {:.6g}, centre x = {:.6g}) down to its end: "
+          "Newtonian too (spherical_cap = \"newtonian\")",
+          cap.added, cap.radius, cap.centre.x());
   }
   unsteady_options_ = spec.unsteady;
   double solve_mach = mach;

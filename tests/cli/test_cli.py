@@ -441,6 +441,8 @@ class Cli(unittest.TestCase):
                 self.assertEqual(f["meta"].attrs["steady_euler"], "auto")
                 self.assertEqual(f["meta"].attrs["influence_mach"], "auto")
                 self.assertEqual(f["meta"].attrs["boundary_condition"], "tangency")
+                self.assertEqual(f["meta"].attrs["blunt_faces"], "modified-newtonian")
+                self.assertEqual(f["meta"].attrs["spherical_cap"], "newtonian")
                 # the automatic choices, per row: in the table and with their reasons in /meta
                 method = [m.decode() for m in t["method"]]
                 self.assertIn("steady_euler=cone", method[0])  # K = 2 tan 10 deg = 0.35
@@ -1121,6 +1123,29 @@ class Cli(unittest.TestCase):
         p = run("run", self.write_job(job + '[method]\nblunt_faces = "none"\n'), "--json")
         self.assertEqual(p.returncode, 4, p.stderr)
         self.assertIn("superinclined", json.loads(p.stdout)["derivatives"][0]["message"])
+
+    def test_blunted_ogive_approaches_the_sharp_ogive_as_the_cap_shrinks(self):
+        # A 3+4-caliber ogive-cylinder with a cap of 1 % of the diameter: the whole cap is Newtonian
+        # (spherical_cap = "newtonian", the default), so the automatic choices are the sharp body's
+        # and CN_alpha is within 1 % of it (the cap's frontal area is 4e-4 of the base's). With
+        # spherical_cap = "unified" the cap's steep panels below detachment stay in the linear
+        # chain and decide the choices: said so, and CN_alpha at M 3 leaves the sharp body by 8 %.
+        body = ('diameter = 1\nnose_length = 3\ncylinder_length = 4\naxial_panels = 50\ncircumferential_panels = 32\n'
+                'symmetry = "half"\n[flow]\nmach = [2, 3, 6]\n')
+        def rows(kind, method=""):
+            p = run("run", self.write_job(f'[body]\nkind = {kind}\n' + body + method), "--json")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            return json.loads(p.stdout)["derivatives"]
+        sharp = rows('"ogive-cylinder"')
+        blunt = rows('"blunted-ogive"\nnose_radius = 0.01')
+        for s, b in zip(sharp, blunt):
+            self.assertAlmostEqual(b["CN_alpha"] / s["CN_alpha"], 1, delta=0.01, msg=f"M {s['mach']}")
+            for key in ("steady_euler", "influence_mach"):
+                self.assertEqual(b["method"][key], s["method"][key], f"M {s['mach']}")
+            self.assertIn("on the spherical cap", b["method_reasons"]["blunt_faces"])
+        old = rows('"blunted-ogive"\nnose_radius = 0.01', '[method]\nspherical_cap = "unified"\n')
+        self.assertNotIn("spherical cap", old[1]["method_reasons"]["blunt_faces"])
+        self.assertGreater(abs(old[1]["CN_alpha"] / sharp[1]["CN_alpha"] - 1), 0.03)
 
     def test_frustum_damping_approaches_the_exact_sharp_cone_as_the_face_shrinks(self):
         # Bluntness 0.02: the frustum is a sharp cone but for its apex, 0.0204 of the length

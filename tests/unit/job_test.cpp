@@ -212,6 +212,17 @@ TEST(Job, DefaultsNeedNoMethodKeys) {
   EXPECT_EQ(j.method.influence_mach, "auto");
   EXPECT_EQ(j.method.compressibility_axis, "auto");
   EXPECT_EQ(j.method.boundary_condition, "tangency");
+  EXPECT_EQ(j.method.blunt_faces, "modified-newtonian");
+  EXPECT_EQ(j.method.spherical_cap, "newtonian");
+}
+
+TEST(Job, SphericalCapKey) {
+  const std::string head = "[body]\nhalf_angle_deg = 5\n[flow]\nmach = 3\n[method]\n";
+  for (const char* v : {"newtonian", "unified"})
+    EXPECT_EQ(ParseJobText(head + "spherical_cap = \"" + v + "\"\n", "job.toml").method.spherical_cap, v);
+  const std::string e = ErrorOf(head + "spherical_cap = \"sphere\"\n");
+  EXPECT_NE(e.find("job.toml:6"), std::string::npos) << e;
+  EXPECT_NE(e.find("spherical_cap"), std::string::npos) << e;
 }
 
 TEST(Job, BoundaryConditionKey) {

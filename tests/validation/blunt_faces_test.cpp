@@ -91,9 +91,9 @@ TEST(BluntFaces, SphereDragMatchesMeasurementsAtHypersonicSpeeds) {
 
 // A closed sphere with the defaults (the unified model, modified Newtonian blunt faces): its lee
 // faces downstream beyond the Mach angle, which no linear solution holds, so it is Newtonian
-// shadow and every case solves, steady and harmonic, M 1.5-20. The drag is guarded at the band
-// measured in docs/blunt-bodies.md against Karr's fit (+10 to +17 % at M 4-20: the shoulder
-// between the detachment angle and the equator takes tangent-cone pressures, above Newtonian).
+// shadow and every case solves, steady and harmonic, M 1.5-20. The whole windward cap is
+// Newtonian (ExtendOverSphericalCap); the drag is held within the 3 % of Karr's fit (above)
+// at M >= 4 (docs/blunt-bodies.md: +2.5, -0.4, -1.5, -1.6 % at M 4, 6, 10, 20 on this mesh).
 TEST(BluntFaces, ClosedSphereSolvesWithItsLeeInTheNewtonianShadow) {
   const Panels p = Sphere(24, 32);
   AnalysisSpec spec;
@@ -119,7 +119,7 @@ TEST(BluntFaces, ClosedSphereSolvesWithItsLeeInTheNewtonianShadow) {
     }
     EXPECT_NEAR(c.loads.CN, 0, 1e-12) << M;
     if (M >= 4) {
-      EXPECT_NEAR(c.loads.CA / (0.92 + 0.166 / M - 0.366 / (M * M)), 1.13, 0.07) << "M " << M;
+      EXPECT_NEAR(c.loads.CA / (0.92 + 0.166 / M - 0.366 / (M * M)), 1.0, 0.03) << "M " << M;
     }
   }
   // Without the blunt-face model the lee fails the case, naming what admits it.
@@ -131,6 +131,57 @@ TEST(BluntFaces, ClosedSphereSolvesWithItsLeeInTheNewtonianShadow) {
   } catch (const SuperinclinedError& e) {
     EXPECT_NE(std::string(e.what()).find("blunt_faces"), std::string::npos) << e.what();
   }
+}
+
+// The rest of a spherical cap below the detachment angle joins the blunt faces: on a closed sphere
+// every upstream-facing panel, on a sphere-capped cone (full and half body, and far from the
+// origin) exactly the cap's panels and none of the cone's, on a frustum nothing (a flat face lies on
+// no sphere). The fitted sphere is the mesh's own.
+TEST(BluntFaces, SphericalCapIsFoundAndTakenWhole) {
+  const auto extend = [](const Panels& p, double mach) {
+    const std::vector<char> active(p.count, 1);
+    std::vector<char> blunt = BluntFacePanels(p, active, mach, 1.4, BluntFaceModel::kModifiedNewtonian);
+    const auto faces = std::count(blunt.begin(), blunt.end(), 1);
+    EXPECT_GT(faces, 0) << mach;
+    const SphericalCap cap = ExtendOverSphericalCap(p, active, blunt);
+    EXPECT_EQ(std::count(blunt.begin(), blunt.end(), 1), faces + static_cast<std::ptrdiff_t>(cap.added));
+    return std::make_pair(cap, blunt);
+  };
+  {
+    const Panels p = Sphere(24, 32);
+    const auto [cap, blunt] = extend(p, 4.0);
+    ASSERT_TRUE(cap.found);
+    EXPECT_NEAR((cap.centre - Eigen::Vector3d(1, 0, 0)).norm(), 0, 1e-12);
+    EXPECT_NEAR(cap.radius, 1, 1e-12);
+    EXPECT_GT(cap.added, 0u);
+    for (std::size_t i = 0; i < p.count; ++i) EXPECT_EQ(blunt[i] != 0, p.normal[0][i] < 0) << i;
+  }
+  for (const bool half : {false, true})
+    for (const double shift : {0.0, 1000.0}) {
+      BodySpec b;
+      b.kind = "blunted-cone";
+      b.half_angle_deg = 10;
+      b.length = 2;
+      b.nose_radius = 0.2;
+      b.axial_panels = 40;
+      b.half_body = half;
+      SurfaceMesh m = MakeBody(b);
+      for (auto& v : m.vertices) v.x() += shift;
+      const Panels p = MakePanels(m);
+      const double x_tangent = shift + 0.2 * (1 - std::sin(10 * kDeg));
+      for (double mach : {1.5, 6.0}) {
+        const auto [cap, blunt] = extend(p, mach);
+        ASSERT_TRUE(cap.found) << "half " << half << " shift " << shift;
+        EXPECT_NEAR((cap.centre - Eigen::Vector3d(shift + 0.2, 0, 0)).norm(), 0, 1e-9);
+        EXPECT_NEAR(cap.radius, 0.2, 1e-10);
+        for (std::size_t i = 0; i < p.count; ++i) {
+          const bool on_cap = std::max({p.v0[0][i], p.v1[0][i], p.v2[0][i]}) <= x_tangent + 1e-9;
+          EXPECT_EQ(blunt[i] != 0, on_cap && p.normal[0][i] < 0) << "panel " << i << " M " << mach;
+        }
+      }
+    }
+  const Panels frustum = MakePanels(MakeBody(testing_support::Frustum(10, 0.3, 12, 16, true)));
+  EXPECT_FALSE(extend(frustum, 3.0).first.found);
 }
 
 // On a frustum the flat face is beyond any cone's detachment at every Mach number; the conical

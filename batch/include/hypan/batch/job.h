@@ -59,6 +59,9 @@ struct MethodSpec {
   // "modified-newtonian" (Cp_max sin²θ, Cp_max behind a normal shock; the default), "newtonian"
   // (2 sin²θ) or "none" (they fail the case as superinclined). docs/blunt-bodies.md.
   std::string blunt_faces = "modified-newtonian";
+  // The rest of the spherical cap a blunt face lies on: "newtonian" (the blunt-face model, the
+  // default) or "unified" (panels below the detachment half-angle stay the unified model's).
+  std::string spherical_cap = "newtonian";
   // The linear problem's compressibility axis (the Mach cones' axis; docs/steady-linear.md,
   // "Compressibility axis"): "body" (x̂), "nose" (a bent nose's own axis; x̂ on other bodies),
   // "vector" (compressibility_direction, body axes), each one matrix per Mach number for every

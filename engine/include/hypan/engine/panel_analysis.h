@@ -43,6 +43,9 @@ struct AnalysisSpec {
   // the admissible Mach number, per Mach number (method_defaults.h); off: `unified` as given.
   bool choose_steady_euler = true, choose_influence_mach = true;
   BluntFaceModel blunt_faces = BluntFaceModel::kModifiedNewtonian;
+  // The rest of a spherical cap a blunt face lies on takes the blunt-face model too
+  // (ExtendOverSphericalCap); false: only the panels beyond the detachment half-angle.
+  bool newtonian_cap = true;
   // The compressibility axes (rows: the model's axes in body coordinates), or each case's own
   // wind axes (solved at zero incidence there, a model per case).
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();

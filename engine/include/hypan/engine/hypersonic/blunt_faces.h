@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "hypan/engine/geometry/panels.h"
 
 namespace hypan::engine {
@@ -27,6 +29,29 @@ std::string BluntFaceModelName(BluntFaceModel model);
 // half-angle of a cone at `mach` (gamma); none for kNone.
 std::vector<char> BluntFacePanels(const Panels& panels, std::span<const char> active, double mach, double gamma,
                                   BluntFaceModel model);
+
+// The spherical cap a blunt face lies on, if it lies on one: the sphere fitted (least squares) to
+// the vertices of the blunt-face panels, accepted when they are not coplanar and every one lies
+// within kSphericalCapTolerance of it.
+struct SphericalCap {
+  bool found = false;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double radius = 0;
+  std::size_t added = 0;  // panels it added to the blunt faces
+};
+
+// Vertex distance from the fitted sphere, relative to its radius, within which a vertex is on the
+// cap: well above the rounding of a single-precision STL (6e-8 of a coordinate, so 6e-5 R on a
+// body 1000 radii from its origin), well below the 2.5e-2 R by which the first ring of a cone
+// tangent to the cap leaves it when the ring is a quarter of the radius long.
+inline constexpr double kSphericalCapTolerance = 1e-4;
+
+// Below the detachment half-angle a spherical cap's flow is still the blunt body's: it came
+// through the strong part of a detached shock and expands from the stagnation point, so a tangent
+// cone (an attached shock at the panel's own slope) overstates its pressure. Adds to `blunt` every
+// active, upstream-facing panel whose vertices all lie on the blunt faces' sphere with its normal
+// pointing away from the centre; returns the sphere and the count (docs/blunt-bodies.md).
+SphericalCap ExtendOverSphericalCap(const Panels& panels, std::span<const char> active, std::vector<char>& blunt);
 
 // The stagnation pressure coefficient the model uses at `mach`.
 double NewtonianCpMax(BluntFaceModel model, double mach, double gamma);
