@@ -158,14 +158,7 @@ TEST(BluntFaces, SphericalCapIsFoundAndTakenWhole) {
   }
   for (const bool half : {false, true})
     for (const double shift : {0.0, 1000.0}) {
-      BodySpec b;
-      b.kind = "blunted-cone";
-      b.half_angle_deg = 10;
-      b.length = 2;
-      b.nose_radius = 0.2;
-      b.axial_panels = 40;
-      b.half_body = half;
-      SurfaceMesh m = MakeBody(b);
+      SurfaceMesh m = MakeBody(testing_support::CappedCone(10, 2.0, 0.2, 40, 32, half));
       for (auto& v : m.vertices) v.x() += shift;
       const Panels p = MakePanels(m);
       const double x_tangent = shift + 0.2 * (1 - std::sin(10 * kDeg));
