@@ -2,6 +2,7 @@
 add_library(hypan_batch STATIC
   src/job.cpp
   src/cone_cases.cpp
+  src/surface_cases.cpp
   src/panel_cases.cpp
   src/job_runner.cpp
   src/report.cpp

@@ -34,7 +34,8 @@ hypan_add_gtest(engine_unit_tests unit
   unit/shock_expansion_test.cpp
   unit/mesh_checks_test.cpp
   unit/loads_test.cpp
-  unit/motion_test.cpp)
+  unit/motion_test.cpp
+  unit/flat_plate_test.cpp)
 hypan_add_gtest(batch_unit_tests unit
   unit/job_test.cpp
   unit/cone_cases_test.cpp
@@ -56,6 +57,7 @@ hypan_add_gtest(panel_validation_tests validation
   validation/blunt_faces_test.cpp
   validation/skin_friction_test.cpp
   validation/displacement_test.cpp
+  validation/lifting_surface_test.cpp
   validation/panel_analysis_test.cpp)
 
 # The command line, exercised as a user would (exit codes, stdout/stderr, JSON keys).

@@ -203,8 +203,9 @@ int RunJobOf(const RunArgs& a) {
       if (s.wrote_file) spdlog::info("wrote {} cases to {}", r.cases.size(), a.out);
     } else {
       PanelRunOptions o;
-      if (IsConeModel(job.method.model)) {
-        if (!a.cp.empty()) spdlog::warn("--cp: the cone models have no panels; no file written");
+      if (!HasBodyPanels(job)) {
+        if (!a.cp.empty())
+          spdlog::warn("--cp: the cone models and isolated surfaces write no panel file; none written");
       } else {
         o.cp_vtp = a.cp.empty() ? job.output.cp_vtp : a.cp;
         if (!o.cp_vtp.empty()) {
@@ -293,6 +294,18 @@ int RunMesh(const MeshArgs& a) {
     const Job job = ParseJobFile(a.job, JobPurpose::kGeometry);
     const MeshFileFormat format = a.vtp.empty() ? MeshFileFormat::kVtp : OutputFormat(a.vtp, "-o", true);
     if (!a.vtp.empty()) CheckOutputPath(a.vtp, "-o");
+    if (job.body.kind == "none") {  // isolated surfaces: their planforms (no body mesh to write)
+      if (!a.vtp.empty())
+        throw JobError(
+            fmt::format("{}: -o: [body] kind = \"none\" has no body mesh, and the [[surface]] panels "
+                        "are not written yet",
+                        job.path));
+      if (a.json)
+        std::cout << SurfaceSummaryJson(job.surfaces).dump(2) << "\n";
+      else
+        std::cout << fmt::format("{}: isolated lifting surfaces\n", job.path) << SurfaceSummaryTable(job.surfaces);
+      return 0;
+    }
     const hypan::engine::BodySurface surface = hypan::engine::MakeBodySurface(job.body);
     for (const auto& w : surface.warnings) spdlog::warn("{}", w);
     const hypan::engine::SurfaceMesh& mesh = surface.mesh;

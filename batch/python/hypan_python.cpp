@@ -60,8 +60,10 @@ py::dict RunJob(const std::string& text, const std::string& source, bool panels)
   hypan::batch::RunResult r;
   hypan::engine::Panels p;
   const Job job = ParseJobText(text, source);
-  if (panels && IsConeModel(job.method.model))
-    throw JobError(source + ": the cone models have no panels (panels=True needs a panel model)");
+  if (panels && !HasBodyPanels(job))
+    throw JobError(source +
+                   ": the cone models and isolated lifting surfaces have no body panels (panels=True needs "
+                   "a panel model on a body)");
   if (panels && !job.body_sweep.empty())
     throw JobError(source + ": panels=True gives one body's panels; this job sweeps [body] parameters");
   {

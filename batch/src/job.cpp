@@ -7,6 +7,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -75,8 +76,8 @@ class Reader {
     for (const auto& [name, _] : ValidKeys()) tables.push_back(name);
     for (const auto& [key, node] : root) {
       const std::string k(key.str());
-      if (k == "case") {  // [[case]]: an array of tables, checked where it is read
-        if (!node.is_array_of_tables()) Fail(node.source(), "'case' must be [[case]] tables");
+      if (k == "case" || k == "surface") {  // [[case]], [[surface]]: arrays of tables, checked where read
+        if (!node.is_array_of_tables()) Fail(node.source(), fmt::format("'{0}' must be [[{0}]] tables", k));
         continue;
       }
       const auto it = ValidKeys().find(k);
@@ -169,6 +170,7 @@ const std::map<std::string, std::vector<std::string>>& KindKeys() {
       {"blunted-cone", with({"half_angle_deg", "length", "nose_radius"})},
       {"blunted-ogive", with({"nose_length", "diameter", "cylinder_length", "nose_radius"})},
       {"mesh", {"file", "format", "scale", "translate", "rotate_deg", "base", "symmetry"}},
+      {"none", {}},  // isolated [[surface]] tables
   };
   return keys;
 }
@@ -292,6 +294,7 @@ void ParseBody(const Reader& r, const toml::table& body, engine::BodySpec& spec,
     if (!v || (*v != "full" && *v != "half")) r.Fail(n->source(), "'symmetry' must be \"full\" or \"half\" (y >= 0)");
     spec.half_body = *v == "half";
   }
+  if (spec.kind == "none") return;
   if (spec.kind == "mesh") {
     if (!axes.empty()) r.Fail(body.get(axes.front().key)->source(), "an imported mesh has no parameters to sweep");
     ParseMeshKeys(r, body, spec);
@@ -498,7 +501,130 @@ void ParseFlight(const Reader& r, const toml::table& flow, bool panel_model, con
     r.Fail((first ? first : alt)->source(), "the cone models are inviscid: skin friction needs a panel model");
 }
 
+// [[surface]] tables (docs/lifting-surfaces.md). What the first step of the lifting-surface
+// method computes (isolated, coplanar, flat, steady) is checked here too, so a job it cannot run
+// fails before any work with the key's line.
+void ParseSurfaces(const Reader& r, const toml::table& root, JobPurpose purpose, Job& job) {
+  const toml::array* tables = root["surface"].as_array();
+  const toml::node* kind = root["body"]["kind"].node();
+  if (!tables) {
+    if (job.body.kind == "none") r.Fail(kind->source(), "[body] kind = \"none\" needs [[surface]] tables");
+    return;
+  }
+  static const std::vector<std::string> known{"name",      "root_chord",       "tip_chord",       "span",
+                                              "sweep_deg", "x_root_le",        "root_offset",     "count",
+                                              "roll_deg",  "airfoil",          "thickness_ratio", "deflection_deg",
+                                              "hinge_x",   "chordwise_panels", "spanwise_panels"};
+  for (const toml::node& e : *tables) {
+    const toml::table& t = *e.as_table();
+    SurfaceSpec s;
+    s.location = fmt::format("{}:{}:{}", job.path, t.source().begin.line, t.source().begin.column);
+    for (const auto& [key, _] : t)
+      if (std::find(known.begin(), known.end(), std::string(key.str())) == known.end())
+        r.Fail(key.source(), fmt::format("unknown key '{}' in [[surface]]; did you mean '{}'?", key.str(),
+                                         Nearest(std::string(key.str()), known)));
+    auto number = [&](const char* key, double lo, double hi, const char* rule) -> std::optional<double> {
+      const auto* n = t.get(key);
+      if (!n) return std::nullopt;
+      const double v = r.Number(*n, key);
+      if (!(v >= lo && v <= hi)) r.Fail(n->source(), fmt::format("'{}' = {}: {}", key, v, rule));
+      return v;
+    };
+    auto integer = [&](const char* key, int lo, int hi, int& dst) {
+      if (const auto* n = t.get(key)) {
+        const auto v = n->is_integer() ? n->value<int64_t>() : std::nullopt;
+        if (!v || *v < lo || *v > hi)
+          r.Fail(n->source(), fmt::format("'{}' must be an integer in [{}, {}]", key, lo, hi));
+        dst = static_cast<int>(*v);
+      }
+    };
+    constexpr double kBig = 1e6;
+    if (const auto* n = t.get("name")) {
+      const auto v = n->value<std::string>();
+      if (!v || v->empty()) r.Fail(n->source(), "'name' must be a non-empty string");
+      s.name = *v;
+    } else {
+      s.name = fmt::format("surface_{}", job.surfaces.size() + 1);
+    }
+    for (const SurfaceSpec& other : job.surfaces)
+      if (other.name == s.name) r.Fail(t.source(), fmt::format("surface name '{}' given twice", s.name));
+    for (const char* key : {"root_chord", "span"})
+      if (!t.get(key)) r.Fail(t.source(), fmt::format("a [[surface]] needs '{}'", key));
+    s.root_chord = *number("root_chord", 1e-9, kBig, "must be > 0");
+    s.span = *number("span", 1e-9, kBig, "must be > 0");
+    s.tip_chord = number("tip_chord", 0, kBig, "must be >= 0").value_or(s.root_chord);
+    s.sweep_deg = number("sweep_deg", -80, 80, "the leading-edge sweep must lie in [-80, 80] deg");
+    s.x_root_le = number("x_root_le", -kBig, kBig, "must be finite").value_or(0.0);
+    s.root_offset = number("root_offset", 0, kBig, "must be >= 0").value_or(0.0);
+    s.roll_deg = number("roll_deg", -360, 360, "must lie in [-360, 360] deg").value_or(0.0);
+    s.deflection_deg =
+        number("deflection_deg", -30, 30, "an all-moving deflection must lie in [-30, 30] deg").value_or(0.0);
+    s.hinge_x = number("hinge_x", -kBig, kBig, "must be finite");
+    integer("count", 1, 8, s.count);
+    // The panel count bounds the dense diaphragm system (engine kMaxDiaphragmQuads).
+    integer("chordwise_panels", 1, 64, s.chordwise_panels);
+    integer("spanwise_panels", 1, 64, s.spanwise_panels);
+    if (const auto* n = t.get("airfoil")) {
+      const auto v = n->value<std::string>();
+      if (!v || (*v != "flat" && *v != "double-wedge" && *v != "biconvex"))
+        r.Fail(n->source(), "'airfoil' must be \"flat\", \"double-wedge\" or \"biconvex\"");
+      s.airfoil = *v;
+    }
+    s.thickness_ratio = number("thickness_ratio", 0, 0.3, "must lie in [0, 0.3]").value_or(0.0);
+    // What the method does not do yet: refused with the reason, never run approximately.
+    const toml::source_region& at = t.source();
+    if (purpose == JobPurpose::kRun) {
+      if (job.body.kind != "none")
+        r.Fail(at,
+               "[[surface]] on a body (fin-body interference) is not built yet: lifting surfaces run "
+               "isolated, with [body] kind = \"none\" (docs/lifting-surfaces.md)");
+      if (!job.surfaces.empty())
+        r.Fail(at,
+               "more than one [[surface]] table (surfaces in several planes or in tandem) is not built yet: "
+               "one table of one or two coplanar surfaces (docs/lifting-surfaces.md)");
+      if (s.count > 2)
+        r.Fail(t.get("count")->source(),
+               "count > 2 (surfaces in several planes) is not built yet without a body: "
+               "count = 1 (one surface) or 2 (a planar wing)");
+      if (s.count == 2 && s.root_offset > 0)
+        r.Fail(t.get("root_offset")->source(),
+               "root_offset > 0 with count = 2 leaves a gap that only a body fills: not built yet");
+      if ((s.airfoil == "flat") != (s.thickness_ratio == 0))
+        r.Fail(t.get("airfoil") ? t.get("airfoil")->source() : t.get("thickness_ratio")->source(),
+               s.airfoil == "flat" ? "thickness_ratio > 0 needs a section: airfoil = \"double-wedge\" or \"biconvex\""
+                                   : fmt::format("airfoil = \"{}\" needs thickness_ratio > 0", s.airfoil));
+    }
+    job.surfaces.push_back(s);
+  }
+  if (purpose != JobPurpose::kRun) return;
+  if (job.body.kind == "none" && job.Unsteady()) {
+    const toml::node* where = root["flow"]["k"].node();
+    if (!where) where = root["motion"].node();
+    r.Fail(where ? where->source() : tables->source(),
+           "isolated lifting surfaces are steady only in this step: k > 0 and [motion] are not built yet for them");
+  }
+  if (job.body.kind == "none" && (job.flow.flight.Viscous() || !job.flow.case_flight_key.empty())) {
+    const toml::node* where = root["flow"]["reynolds_number"].node();
+    if (!where) where = root["flow"]["altitude_m"].node();
+    r.Fail(where ? where->source() : tables->source(),
+           "skin friction on lifting surfaces is not built yet: leave the flight condition out for [body] kind = "
+           "\"none\"");
+  }
+}
+
 }  // namespace
+
+double SurfaceSpec::TanSweep() const {
+  if (sweep_deg) return std::tan(*sweep_deg * std::numbers::pi / 180);
+  return (root_chord - tip_chord) / span;  // the trailing edge straight across
+}
+
+double SurfaceSpec::MeanAerodynamicChord() const {
+  const double lambda = tip_chord / root_chord;
+  return 2.0 / 3.0 * root_chord * (1 + lambda + lambda * lambda) / (1 + lambda);
+}
+
+bool HasBodyPanels(const Job& job) { return !IsConeModel(job.method.model) && job.body.kind != "none"; }
 
 Job ParseJobText(const std::string& text, const std::string& source_name, JobPurpose purpose) {
   Job job;
@@ -778,7 +904,9 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
       job.motion.present || std::any_of(job.flow.k.begin(), job.flow.k.end(), [](double k) { return k > 0; });
   if (purpose == JobPurpose::kRun && job.Unsteady() && IsConeModel(job.method.model)) {
     const toml::node* where = root["flow"]["k"].node();
-    r.Fail(where ? where->source() : root["motion"].node()->source(),
+    if (!where) where = root["motion"].node();
+    if (!where) where = root["case"].node();  // k > 0 in a [[case]] table
+    r.Fail(where->source(),
            fmt::format("model '{}' is steady: k > 0 and [motion] need a panel model (\"linear\")", job.method.model));
   }
   const std::string& axis = job.method.compressibility_axis;
@@ -811,6 +939,7 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
       job.output.store_cp = *v;
     }
   }
+  ParseSurfaces(r, root, purpose, job);
   if (purpose == JobPurpose::kRun && IsConeModel(job.method.model) && job.body.kind != "cone") {
     const toml::node* where = root["method"]["model"].node();
     if (!where) where = root["body"]["kind"].node();

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "hypan/batch/cone_cases.h"
+#include "hypan/batch/surface_cases.h"
 
 namespace hypan::batch {
 namespace {
@@ -41,6 +42,14 @@ void CheckCase(CaseResult& c) {
   NonFinite bad;
   for (const auto& [name, v] : NamedCoefficients(c)) bad.Check(name, v);
   if (c.Ch) bad.Check("Ch", *c.Ch);
+  for (const auto& k : c.components)
+    for (const auto& [name, v] : {std::pair<const char*, double>{"CN", k.CN},
+                                  {"CY", k.CY},
+                                  {"Cm", k.Cm},
+                                  {"Cn", k.Cn},
+                                  {"Cl", k.Cl},
+                                  {"Ch", k.Ch.value_or(0.0)}})
+      bad.Check(k.name + " " + name, v);
   for (const auto& m : c.motions)
     for (const auto& [name, v] : {std::pair<const char*, std::complex<double>>{"CN", m.CN}, {"Cm", m.Cm}, {"CA", m.CA},
                                   {"CY", m.CY}, {"Cn", m.Cn}, {"Cl", m.Cl}})
@@ -54,7 +63,10 @@ void BlankCase(CaseResult& c) {
   c.CN = c.CA = c.CY = c.CL = c.CD = c.Cm = c.Cn = c.Cl = c.xcp = kNaN;
   c.CA_pressure = c.CA_friction = c.CA_base = kNaN;
   if (c.Ch) c.Ch = kNaN;
-  for (auto& k : c.components) k.CN = k.CA = k.CY = k.Cm = k.Cn = k.Cl = kNaN;
+  for (auto& k : c.components) {
+    k.CN = k.CA = k.CY = k.Cm = k.Cn = k.Cl = kNaN;
+    if (k.Ch) k.Ch = kNaN;
+  }
   const std::complex<double> z(kNaN, kNaN);
   for (auto& m : c.motions) {
     m.CN = m.CA = m.CY = m.Cm = m.Cn = m.Cl = z;
@@ -90,6 +102,10 @@ void BlankDerivatives(DerivativeRow& d) {
 }
 
 }  // namespace
+
+RunResult RunWithoutBodyPanels(const Job& job) {
+  return IsConeModel(job.method.model) ? RunConeJob(job) : RunSurfaceJob(job);
+}
 
 void FailNonFinite(RunResult& r) {
   for (auto& c : r.cases) {
@@ -133,7 +149,7 @@ RunResult RunJobCases(const Job& job, const PanelRunOptions& options) {
   RunResult all;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     const Job one = JobForBody(job, bodies[b]);
-    RunResult r = IsConeModel(job.method.model) ? RunConeJob(one) : RunPanelJob(one, options);
+    RunResult r = HasBodyPanels(one) ? RunPanelJob(one, options) : RunWithoutBodyPanels(one);
     FailNonFinite(r);
     TagBody(r, bodies[b]);
     AddWarnings(all, r.warnings);

@@ -4,11 +4,13 @@
 
 #include <cctype>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <stdexcept>
 #include <string_view>
 
@@ -39,6 +41,30 @@ nlohmann::json MeshSummaryJson(const engine::SurfaceMesh& m, const engine::MeshP
           {"open_edges", p.open_edges},
           {"nonmanifold_edges", p.nonmanifold_edges},
           {"components", PanelsPerComponent(m)}};
+}
+
+nlohmann::json SurfaceSummaryJson(const std::vector<SurfaceSpec>& surfaces) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const SurfaceSpec& s : surfaces)
+    list.push_back({{"name", s.name},
+                    {"count", s.count},
+                    {"area", s.count * s.Area()},
+                    {"span", s.span},
+                    {"mean_aerodynamic_chord", s.MeanAerodynamicChord()},
+                    {"sweep_deg", std::atan(s.TanSweep()) * 180 / std::numbers::pi},
+                    {"surface_panels", s.count * s.chordwise_panels * s.spanwise_panels}});
+  return {{"surfaces", list}};
+}
+
+std::string SurfaceSummaryTable(const std::vector<SurfaceSpec>& surfaces) {
+  std::string out;
+  for (const SurfaceSpec& s : surfaces)
+    out += fmt::format(
+        "  surface {:<12} count {}, area {:.8g}, span {:.6g}, mean aerodynamic chord {:.6g}, leading-edge "
+        "sweep {:.4f} deg, {} panels\n",
+        s.name, s.count, s.count * s.Area(), s.span, s.MeanAerodynamicChord(),
+        std::atan(s.TanSweep()) * 180 / std::numbers::pi, s.count * s.chordwise_panels * s.spanwise_panels);
+  return out;
 }
 
 std::string MeshSummaryTable(const engine::SurfaceMesh& m, const engine::MeshProperties& p) {

@@ -380,7 +380,7 @@ void RunCase(PanelRun& run, const engine::MachPoint* point, const engine::Harmon
   for (std::size_t i = 0; i < c.components.size(); ++i) {
     if (!run.analysis.included_components()[i]) continue;
     const engine::BodyLoads& lc = c.components[i];
-    r.components.push_back({names[i], lc.CN, lc.CA, lc.CY, lc.Cm, lc.Cn, lc.Cl});
+    r.components.push_back({names[i], lc.CN, lc.CA, lc.CY, lc.Cm, lc.Cn, lc.Cl, std::nullopt});
   }
   std::vector<std::string> notes;
   if (!d.message.empty()) notes.push_back(d.message);
@@ -439,6 +439,11 @@ void WriteCpVtp(PanelRun& run) {
 std::unique_ptr<JobAnalysis> MakeJobAnalysis(const Job& job) {
   if (IsConeModel(job.method.model))
     throw JobError(fmt::format("{}: model '{}' is not a panel model", job.path, job.method.model));
+  if (!HasBodyPanels(job))
+    throw JobError(
+        fmt::format("{}: [body] kind = \"none\" has no body to analyse (isolated lifting surfaces run "
+                    "with `hypan run`)",
+                    job.path));
   auto a = std::make_unique<JobAnalysis>();
   a->surface = engine::MakeBodySurface(job.body);
   a->panels = engine::MakePanels(a->surface.mesh);

@@ -116,8 +116,10 @@ nlohmann::json RunResultJson(const RunResult& r) {
     }
     if (!c.components.empty()) {
       nlohmann::json comps = nlohmann::json::object();
-      for (const auto& k : c.components)
+      for (const auto& k : c.components) {
         comps[k.name] = {{"CN", k.CN}, {"CA", k.CA}, {"CY", k.CY}, {"Cm", k.Cm}, {"Cn", k.Cn}, {"Cl", k.Cl}};
+        if (k.Ch) comps[k.name]["Ch"] = *k.Ch;
+      }
       row["components"] = comps;
     }
     if (!c.motions.empty()) {
@@ -192,8 +194,8 @@ std::string RunResultTable(const Job& job, const RunResult& r) {
       job.method.model, r.reference_area, r.reference_length, job.reference.moment_center[0],
       job.reference.moment_center[1], job.reference.moment_center[2]);
   const bool hinge = std::any_of(r.cases.begin(), r.cases.end(), [](const CaseResult& c) { return c.Ch.has_value(); });
-  const bool friction =
-      std::any_of(r.cases.begin(), r.cases.end(), [](const CaseResult& c) { return c.CA_friction != 0; });
+  const bool friction = std::any_of(r.cases.begin(), r.cases.end(),
+                                    [](const CaseResult& c) { return c.status == "ok" && c.CA_friction != 0; });
   out += fmt::format("{:>7} {:>7} {:>7} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>7}{}{}  {}\n", "mach", "alpha", "beta",
                      "CN", "CA", "CY", "CL", "CD", "Cm", "xcp", hinge ? fmt::format(" {:>9}", "Ch") : "",
                      friction ? fmt::format(" {:>9}", "CA_fric") : "", "status");

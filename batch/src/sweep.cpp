@@ -68,7 +68,7 @@ std::vector<std::vector<std::size_t>> ComputeUnits(const Job& job, const std::ve
   std::vector<std::vector<std::size_t>> units;
   std::map<std::pair<std::size_t, double>, std::size_t> unit_of;
   for (std::size_t i : pending) {
-    if (IsConeModel(job.method.model)) {
+    if (!HasBodyPanels(job)) {
       units.push_back({i});
       continue;
     }
@@ -102,8 +102,8 @@ void RunUnit(const Job& job, const BodyVariant& body, const std::vector<Group>& 
     g.cp_motions = std::move(r.motion_cp);
     checkpoint(u, std::move(g));
   };
-  if (IsConeModel(job.method.model)) {
-    group_done(RunConeJob(one));  // one group per unit
+  if (!HasBodyPanels(job)) {
+    group_done(RunWithoutBodyPanels(one));  // one group per unit
   } else {
     PanelRunOptions o;
     o.keep_cp = job.output.store_cp;
@@ -132,7 +132,7 @@ std::string PartProblem(const GroupResult& part, const Job& job, const Group& g,
   }
   if (part.derivatives.size() != 1 || part.derivatives[0].mach != g.mach || part.derivatives[0].k != g.k)
     return fmt::format("{} derivatives rows where the group has 1", part.derivatives.size());
-  if (!IsConeModel(job.method.model) && job.output.store_cp && part.cp.size() != angles.size())
+  if (HasBodyPanels(job) && job.output.store_cp && part.cp.size() != angles.size())
     return fmt::format("{} Cp rows for {} cases", part.cp.size(), angles.size());
   return "";
 }
@@ -143,7 +143,7 @@ std::string PartProblem(const GroupResult& part, const Job& job, const Group& g,
 bool ConcurrentGroups(const Job& job, const std::vector<engine::BodySurface>& surfaces, const SweepTeam& team,
                       std::size_t pending) {
   if (team.size > 1 || pending < 2 || omp_get_max_threads() < 2) return false;
-  if (IsConeModel(job.method.model)) return true;
+  if (!HasBodyPanels(job)) return true;
   std::size_t panels = 0;
   for (const auto& s : surfaces) panels = std::max(panels, s.mesh.triangles.size());
   return panels <= kConcurrentGroupMaxPanels;
@@ -296,9 +296,9 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
 
   // Geometry and hinge for the merged file (panel models).
   std::vector<engine::BodySurface> surfaces;
-  if (!IsConeModel(job.method.model))
+  if (HasBodyPanels(job))
     for (const auto& b : bodies) surfaces.push_back(engine::MakeBodySurface(b.spec));
-  const bool has_hinge = !IsConeModel(job.method.model) && job.body.kind == "bent-nose";
+  const bool has_hinge = HasBodyPanels(job) && job.body.kind == "bent-nose";
 
   SweepOutcome outcome;
   outcome.groups_total = groups.size();
@@ -453,13 +453,13 @@ SweepOutcome RunSweep(const Job& job, const SweepOptions& opt) {
   }
   // Reference values as the models resolve them (for a cone model: one trivial case).
   std::array<double, 3> moment_center = job.reference.moment_center;
-  if (IsConeModel(job.method.model)) {
+  if (!HasBodyPanels(job)) {
     Job one = job;
     one.flow.mach = {job.flow.mach.front()};
     one.flow.alpha_deg = {0.0};
     one.flow.beta_deg = {0.0};
     one.flow.k = {job.flow.k.front()};
-    const RunResult r = RunConeJob(one);
+    const RunResult r = RunWithoutBodyPanels(one);
     outcome.result.reference_area = r.reference_area;
     outcome.result.reference_length = r.reference_length;
   } else {

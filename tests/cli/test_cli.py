@@ -885,14 +885,24 @@ class Cli(unittest.TestCase):
         # A fixed-seed fuzz of a small job: lines dropped, duplicated or swapped, values replaced by
         # hostile ones, bytes flipped, the file truncated. Every run must end by itself with a
         # documented exit code (no signal, no internal error), stdout valid JSON when it ran.
-        import random
         base = ('[body]\nkind = "ogive-cylinder"\nnose_length = 2\ndiameter = 1\ncylinder_length = 1\n'
                 'axial_panels = 8\ncircumferential_panels = 8\nsymmetry = "half"\n[flow]\nmach = [2, 6]\n'
                 'alpha_deg = [0, 2]\n[reference]\nmoment_center = [1, 0, 0]\n[method]\npressure = "isentropic"\n')
+        self.fuzz_job(base, 20261218, 160)
+
+    def test_mutated_surface_jobs_never_crash_or_hang(self):
+        # The same fuzz on an isolated-wing job ([body] kind = "none", docs/lifting-surfaces.md).
+        base = ('[body]\nkind = "none"\n[[surface]]\nname = "w"\nroot_chord = 1\ntip_chord = 0.4\nspan = 1\n'
+                'sweep_deg = 30\ncount = 2\nchordwise_panels = 6\nspanwise_panels = 6\ndeflection_deg = 2\n'
+                '[flow]\nmach = [1.3, 6]\nalpha_deg = [0, 4]\n[reference]\nmoment_center = [0.5, 0, 0]\n')
+        self.fuzz_job(base, 20261224, fuzz_trials(80))
+
+    def fuzz_job(self, base, seed, trials):
+        import random
         hostile = ['0', '-1', '1e308', '-1e308', 'nan', 'inf', '1e-320', 'true', '"x"', '[]', '{}', '[1, "a"]',
                    '{start = 0, stop = 1e9, step = 1e-9}', '{start = 1, stop = 0, count = 3}', '""', '3.5', '100001']
-        rng = random.Random(20261218)
-        for trial in range(160):
+        rng = random.Random(seed)
+        for trial in range(trials):
             lines = base.splitlines()
             for _ in range(rng.randint(1, 3)):
                 i = rng.randrange(len(lines))
@@ -1348,6 +1358,120 @@ class Cli(unittest.TestCase):
                 self.assertIn("Newtonian shadow", row["message"])
                 self.assertIn("shadow", row["method_reasons"]["blunt_faces"])
                 self.assertTrue(math.isfinite(row["Cmq_plus_Cmalphadot"]))
+
+    WING = ('[body]\nkind = "none"\n[[surface]]\nname = "wing"\nroot_chord = 1\nspan = {span}\ncount = {count}\n'
+            '{extra}[flow]\nmach = {mach}\nalpha_deg = {alpha}\n{method}')
+
+    def surface_json(self, **kw):
+        args = {"span": 1, "count": 2, "extra": "", "mach": 2, "alpha": "[0, 2]", "method": ""}
+        args.update(kw)
+        p = run("run", self.write_job(self.WING.format(**args)), "--json")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        return json.loads(p.stdout)
+
+    def test_isolated_wing_runs_with_its_components_and_reference(self):
+        # Rectangular wing of aspect ratio 2 at M 2: linear theory's CN_alpha = (4/B)(1 - 1/(2BA))
+        # (docs/lifting-surfaces.md); the reference defaults to the planform area and mean chord.
+        j = self.surface_json()
+        self.assertEqual(j["reference"], {"area": 2.0, "length": 1.0})
+        d = j["derivatives"][0]
+        B = math.sqrt(3)
+        self.assertAlmostEqual(d["CN_alpha"] / (4 / B * (1 - 1 / (4 * B))), 1, delta=3e-3)
+        self.assertEqual(d["method"]["lifting_surface_pressure"], "shock-expansion-ratio")
+        c = j["cases"][1]
+        self.assertEqual(sorted(c["components"]), ["wing_1", "wing_2"])
+        for key in ["CN", "Cm", "Cl"]:
+            self.assertAlmostEqual(sum(v[key] for v in c["components"].values()), c[key], places=12)
+        self.assertAlmostEqual(c["Cl"], 0, places=12)  # symmetric: no rolling moment
+        self.assertAlmostEqual(c["CD"], c["CN"] * math.sin(math.radians(2)), places=12)
+        # Hinge at mid-chord, lift centre ahead of it: leading edge up on the first surface, whose
+        # mirror image counts the same moment in its own (opposite) sense.
+        w1, w2 = c["components"]["wing_1"], c["components"]["wing_2"]
+        self.assertGreater(w1["Ch"], 0)
+        self.assertAlmostEqual(w2["Ch"], -w1["Ch"], places=12)
+        # Hinge at the leading edge: the lift behind it pushes the leading edge down.
+        j = self.surface_json(extra="hinge_x = 0\n")
+        self.assertLess(j["cases"][1]["components"]["wing_1"]["Ch"], 0)
+        m = run("mesh", self.write_job(self.WING.format(span=1, count=2, extra="", mach=2, alpha=0, method="")), "--json")
+        self.assertEqual(m.returncode, 0, m.stderr)
+        self.assertEqual(json.loads(m.stdout)["surfaces"][0]["area"], 2.0)
+
+    def test_a_deflection_is_an_incidence_about_the_surfaces_own_normal(self):
+        one = lambda extra, alpha: self.surface_json(count=1, extra=extra, alpha=alpha,
+                                                     method='[method]\nmodel = "linear"\n')["cases"][0]
+        deflected = one("deflection_deg = 2\n", 0)
+        pitched = one("", 2)
+        self.assertAlmostEqual(deflected["CN"], pitched["CN"], places=10)
+        self.assertGreater(deflected["CN"], 0)
+        # Two surfaces deflected alike in their own senses roll the wing and do not lift it.
+        both = self.surface_json(count=2, extra="deflection_deg = 2\n", alpha=0)["cases"][0]
+        self.assertAlmostEqual(both["CN"], 0, places=10)
+        self.assertLess(both["Cl"], 0)  # the +y surface lifts: right wing up, left-wing-down roll
+        # A single vertical fin (roll 90: span +z, normal x × z = -y) feels sideslip, not
+        # incidence: wind from starboard (beta > 0) pushes it to port, as much as alpha lifts it.
+        fin = self.surface_json(count=1, extra="roll_deg = 90\n", alpha="0\nbeta_deg = 2",
+                                method='[method]\nmodel = "linear"\n')["cases"][0]
+        self.assertAlmostEqual(fin["CN"], 0, places=12)
+        self.assertAlmostEqual(fin["CY"], -pitched["CN"], places=10)
+
+    def test_a_thick_wing_has_wave_drag_and_no_lift_at_zero_incidence(self):
+        # Double wedge, 5 % thick, aspect ratio 2 at M 2: linear theory's wave drag is the
+        # two-dimensional 4 tau^2 / B (the tip cones' changes cancel in it for this section:
+        # tests/validation/lifting_surface_test.cpp).
+        thick = 'airfoil = "double-wedge"\nthickness_ratio = 0.05\n'
+        linear = '[method]\nmodel = "linear"\n'
+        c0, c2 = self.surface_json(extra=thick, method=linear)["cases"]
+        B = math.sqrt(3)
+        self.assertAlmostEqual(c0["CN"], 0, places=12)
+        self.assertAlmostEqual(c0["CA"], c0["CA_pressure"], places=15)
+        self.assertAlmostEqual(c0["CA"] / (4 * 0.05 ** 2 / B), 1, delta=3e-3)
+        # Thickness leaves linear theory's lift unchanged.
+        flat = self.surface_json(method=linear)["cases"][1]
+        self.assertAlmostEqual(c2["CN"], flat["CN"], places=12)
+        # At M 10 each face takes the exact wedge or expansion pressure at its own angle.
+        hyp = self.surface_json(extra=thick, mach=10, alpha=0)["cases"][0]
+        lin = self.surface_json(extra=thick, mach=10, alpha=0, method=linear)["cases"][0]
+        self.assertGreater(hyp["CA"], 0)
+        self.assertNotAlmostEqual(hyp["CA"] / lin["CA"], 1, places=2)
+
+    def test_hypersonic_flat_wing_against_the_two_dimensional_shock_expansion_plate(self):
+        # Aspect ratio 4 at M 10, alpha 5 deg. The exact 2-D plate (oblique shock below, Prandtl-Meyer
+        # above): DeltaCp = 0.039518 (tests/unit/flat_plate_test.cpp). A consistency check: the
+        # correction is built from that plate; the 3-D part is linear theory's tip loss 1/(2BA).
+        j = self.surface_json(span=2, mach=10, alpha=5)
+        B = math.sqrt(99)
+        cn = j["cases"][0]["CN"]
+        exact_2d = 0.039518096
+        self.assertLess(abs(cn / exact_2d - 1), 0.05)
+        self.assertAlmostEqual(cn / (exact_2d * (1 - 1 / (8 * B))), 1, delta=3e-3)
+        linear = self.surface_json(span=2, mach=10, alpha=5, method='[method]\nmodel = "linear"\n')["cases"][0]["CN"]
+        self.assertLess(linear / exact_2d, 0.9)  # linear theory alone is 11 % low here
+
+    def test_what_lifting_surfaces_do_not_do_yet_is_refused_with_the_line(self):
+        base = '[body]\nkind = "none"\n[[surface]]\nroot_chord = 1\nspan = 1\n'
+        flow = '[flow]\nmach = 2\n'
+        for text, words in [
+                ('[body]\nkind = "none"\n' + flow, "needs [[surface]]"),
+                ('[body]\nkind = "cone"\nhalf_angle_deg = 10\n[[surface]]\nroot_chord = 1\nspan = 1\n' + flow,
+                 "fin-body interference"),
+                (base + 'count = 4\n' + flow, "count > 2"),
+                (base + 'airfoil = "biconvex"\n' + flow, "needs thickness_ratio > 0"),
+                (base + 'thickness_ratio = 0.05\n' + flow, "needs a section"),
+                (base + flow + 'k = 0.1\n', "steady only"),
+                (base + flow + 'reynolds_number = 1e6\n', "skin friction"),
+                (base + 'root_chord = 2\n' + flow, "root_chord"),
+                (base + 'chordwise_panels = 500\n' + flow, "chordwise_panels"),
+                (base + 'spam = 1\n' + flow, "did you mean 'span'"),
+                (base + '[[surface]]\nroot_chord = 1\nspan = 1\n' + flow, "more than one"),
+                (base + 'sweep_deg = 60\n' + '[flow]\nmach = 1.1\n', None)]:
+            p = run("run", self.write_job(text))
+            if words is None:  # a subsonic trailing edge at M 1.1: the Mach number fails, named
+                self.assertEqual(p.returncode, 4, p.stderr)
+                self.assertIn("trailing edge", p.stdout + p.stderr)
+                continue
+            self.assertEqual(p.returncode, 2, text + p.stderr)
+            self.assertIn(words, p.stderr, text)
+            self.assertRegex(p.stderr, r"\.toml:\d+:\d+: ", text)
 
     def test_tangent_ogive_shorter_than_its_radius_is_refused(self):
         for kind, extra in [("ogive-cylinder", ""), ("bent-nose", "nose_deflection_deg = 2\n"),

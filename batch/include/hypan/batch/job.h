@@ -147,6 +147,31 @@ struct OutputSpec {
   bool store_cp = true;  // --out: keep every case's panel Cp in /cp (large sweeps may not want it)
 };
 
+// A [[surface]] table: thin lifting surfaces (fins, wings), docs/lifting-surfaces.md. Planform in
+// the surface's own plane: chords along x, span outward from the root chord along
+// ê = (0, cos roll, sin roll); its normal n = x̂ × ê is the positive side of its loads and of a
+// deflection (a right-handed rotation about ê, leading edge toward n). `count` surfaces are spaced
+// equally in roll from `roll_deg`.
+struct SurfaceSpec {
+  std::string name;  // its component name (count > 1: name_1, name_2, ...)
+  double root_chord = 0, tip_chord = 0, span = 0;
+  std::optional<double> sweep_deg;  // leading edge; empty: the sweep that makes the trailing edge straight
+  double x_root_le = 0;
+  double root_offset = 0;  // of the root chord from the body axis
+  int count = 1;
+  double roll_deg = 0;
+  std::string airfoil = "flat";  // "flat", "double-wedge", "biconvex"
+  double thickness_ratio = 0;
+  double deflection_deg = 0;      // all-moving
+  std::optional<double> hinge_x;  // empty: the root chord's mid-point
+  int chordwise_panels = 16, spanwise_panels = 16;
+  std::string location;  // "FILE:LINE:COL" of the table, for messages
+  double TanSweep() const;
+  double HingeX() const { return hinge_x.value_or(x_root_le + 0.5 * root_chord); }
+  double Area() const { return 0.5 * (root_chord + tip_chord) * span; }  // one surface
+  double MeanAerodynamicChord() const;
+};
+
 // A [body] parameter given as a sweep (list or range): every value is a body of its own.
 struct BodySweepAxis {
   std::string key;  // e.g. "cylinder_length"
@@ -175,6 +200,7 @@ struct Job {
   MethodSpec method;
   MotionSpec motion;
   OutputSpec output;
+  std::vector<SurfaceSpec> surfaces;  // [[surface]] tables
   // The harmonic problem is solved (panel models): some k > 0, or a [motion] table. Set when the
   // job is parsed, so that the copies a sweep makes for one (mach, k) group keep it.
   bool harmonic = false;
@@ -215,5 +241,7 @@ std::string SweptColumn(const std::string& key);
 const std::vector<std::string>& KnownModels();
 const std::vector<std::string>& KnownPressureRules();
 bool IsConeModel(const std::string& model);
+// A job whose model runs on body panels: not a cone model, and a body ([body] kind != "none").
+bool HasBodyPanels(const Job& job);
 
 }  // namespace hypan::batch

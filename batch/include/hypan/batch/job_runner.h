@@ -10,6 +10,9 @@ namespace hypan::batch {
 // `options.cp_vtp` needs a single body (throws JobError otherwise).
 RunResult RunJobCases(const Job& job, const PanelRunOptions& options = {});
 
+// A job without body panels (HasBodyPanels false): a cone model's, or isolated lifting surfaces'.
+RunResult RunWithoutBodyPanels(const Job& job);
+
 // The job restricted to one body of its sweep (no sweep left).
 Job JobForBody(const Job& job, const BodyVariant& body);
 

@@ -13,6 +13,12 @@ namespace hypan::batch {
 nlohmann::json MeshSummaryJson(const engine::SurfaceMesh& mesh, const engine::MeshProperties& p);
 std::string MeshSummaryTable(const engine::SurfaceMesh& mesh, const engine::MeshProperties& p);
 
+// [body] kind = "none": the [[surface]] tables' planforms (area of all `count` surfaces, span of
+// one, mean aerodynamic chord, sweep, surface panels; the diaphragm is laid out per Mach number).
+struct SurfaceSpec;
+nlohmann::json SurfaceSummaryJson(const std::vector<SurfaceSpec>& surfaces);
+std::string SurfaceSummaryTable(const std::vector<SurfaceSpec>& surfaces);
+
 // Points, triangles and per-panel normal, area and component id; written to a temporary file
 // and renamed, so a reader never sees a partial file. Throws std::runtime_error naming the path.
 // `cell_arrays` adds named per-panel arrays (e.g. the Cp of each case): `components` values per

@@ -26,6 +26,9 @@ struct CaseResult {
   struct ComponentLoads {
     std::string name;
     double CN = 0, CA = 0, CY = 0, Cm = 0, Cn = 0, Cl = 0;
+    // A lifting surface's hinge moment about its hinge line, positive in the sense of a positive
+    // deflection (docs/lifting-surfaces.md), on q S_ref L_ref.
+    std::optional<double> Ch;
   };
   std::vector<ComponentLoads> components;
   std::vector<std::pair<std::string, double>> body;  // the swept [body] parameters of this case

@@ -1,0 +1,96 @@
+#pragma once
+// Thin planar lifting surfaces in linear supersonic flow (issue 20, first step): the lifting
+// pressure of a flat planform at incidence, with the Mach-cone domain of dependence, subsonic or
+// supersonic leading edges and streamwise side edges (docs/lifting-surfaces.md).
+//
+// Method (Evvard's source-sheet form of the antisymmetric problem): in the plane z = 0 the
+// upper-surface potential is the supersonic source integral of the upper-surface normal velocity w,
+//   φ(x, y, 0+) = -(1/π) ∫∫_{upstream Mach cone} w(ξ, η) dξ dη / R,
+// the same H1 integral as the body panels' (kernels/supersonic_influence.h). φ is odd in z, so
+// where the plane carries no pressure jump and no vortex sheet (the "diaphragm" ahead of a
+// subsonic leading edge and beside a side edge) φ = 0, and there w is the unknown. On the surface
+// w = -U a, a the local incidence. With constant w per quad, φ = 0 at each diaphragm quad's
+// centroid gives a square system (lower-triangular in the marching order: a quad depends only on
+// quads upstream of its Mach cone), solved densely.
+//
+// The lifting pressure ΔCp = Cp_lower - Cp_upper = 4 φ_x / U is taken, per surface quad, from φ
+// at the mid-points of its upstream and downstream edges: its integral over a chordwise strip is
+// then 4 Δy φ(trailing edge)/U exactly (the sum telescopes), the lift of linear theory.
+//
+// Axes: x downstream, y spanwise, z up (lift positive along +z for a > 0). The wake is not
+// modelled, so a subsonic trailing edge (one whose downstream Mach cones reach the surface) is
+// refused.
+#include <cstddef>
+#include <vector>
+
+namespace hypan::engine {
+
+// A trapezoid of the planform, root at y = 0, tip at y = span; chords streamwise.
+struct TrapezoidPlanform {
+  double root_chord = 1, tip_chord = 1, span = 1;
+  double x_root_le = 0;
+  double tan_sweep_le = 0;  // x of the tip's leading edge = x_root_le + span * tan_sweep_le
+};
+
+// Spanwise stations of a planform: y increasing; leading and trailing edges straight between.
+struct PlanformStation {
+  double y, x_le, x_te;
+};
+struct Planform {
+  std::vector<PlanformStation> stations;
+  double Area() const;
+};
+// One surface: y from 0 (root) to span. Its root chord is a free side edge.
+Planform SingleSurface(const TrapezoidPlanform& t);
+// The surface and its mirror image about y = 0: a planar wing, y from -span to span.
+Planform MirroredWing(const TrapezoidPlanform& t);
+
+struct LiftingMeshOptions {
+  int chordwise = 16;  // quads along each chord (surface and diaphragm)
+  int spanwise = 16;   // quads across each trapezoid between stations
+};
+
+// A quad with two streamwise sides at y0 < y1: upstream edge from (xa0, y0) to (xa1, y1),
+// downstream edge from (xb0, y0) to (xb1, y1). A side of zero length (xa = xb) makes a triangle.
+struct StripQuad {
+  double y0, y1, xa0, xa1, xb0, xb1;
+  double Area() const { return 0.5 * (y1 - y0) * ((xb0 - xa0) + (xb1 - xa1)); }
+  double CentroidX() const;
+  double CentroidY() const;
+};
+
+struct LiftingSurfaceMesh {
+  std::vector<StripQuad> surface;    // the planform's quads, chordwise runs strip by strip
+  std::vector<StripQuad> diaphragm;  // the disturbed plane outside the planform where Δφ = 0
+  double B = 0;                      // sqrt(M^2 - 1) the diaphragm was laid out for
+};
+// The diaphragm's system is dense: beyond this many quads (a 460 MB matrix) a layout is refused.
+inline constexpr std::size_t kMaxDiaphragmQuads = 7500;
+// Throws InputError("mach", ...) for M <= 1, InputError("planform", ...) for a subsonic trailing
+// edge, a degenerate planform or more than kMaxDiaphragmQuads diaphragm quads.
+LiftingSurfaceMesh MeshPlanform(const Planform& p, double mach, const LiftingMeshOptions& options = {});
+
+struct PlanarLiftingSolution {
+  std::vector<double> delta_cp;          // per surface quad, Cp_lower - Cp_upper
+  std::vector<double> diaphragm_upwash;  // solved -w/U per diaphragm quad (the incidence it carries)
+  double lift_area = 0;                  // ∫ ΔCp dS (normal force / q)
+  double lift_moment_x = 0;              // ∫ ΔCp x dS (x_cp = lift_moment_x / lift_area)
+};
+// `incidence`: the local incidence a = -w/U of each surface quad [rad] (a flat plate at α:
+// all α). Linear in it.
+PlanarLiftingSolution SolvePlanarLifting(const LiftingSurfaceMesh& mesh, const std::vector<double>& incidence);
+
+// The symmetric (thickness) problem: the Cp of each surface quad, the same on both sides, for the
+// upper side's slope h' = dh/dx of each quad (the lower side is its mirror image), from the
+// sources w = U h' alone: by symmetry the plane beside the surface carries w = 0, so no diaphragm
+// enters. Linear in the slopes.
+std::vector<double> SolvePlanarThickness(const LiftingSurfaceMesh& mesh, const std::vector<double>& slope);
+
+// Sections, half-thickness h over the local chord c at x̄ = (x − x_le)/c, thickness ratio τ:
+// double wedge h = τ c min(x̄, 1 − x̄); biconvex (parabolic arcs) h = 2 τ c x̄ (1 − x̄).
+enum class Airfoil { kFlat, kDoubleWedge, kBiconvex };
+// The mean slope dh/dx of each surface quad along its mid-line (the chord of the planform there).
+std::vector<double> SectionSlopes(const Planform& p, const LiftingSurfaceMesh& mesh, Airfoil airfoil,
+                                  double thickness_ratio);
+
+}  // namespace hypan::engine

@@ -1,0 +1,43 @@
+// The exact two-dimensional flat plate (engine/lifting/flat_plate.h), against an independent
+// evaluation (scipy: brentq on the θ-β-M relation and on ν(M), values below) that agrees with
+// NACA Report 1135's chart, p2/p1 = 1.7066 at M 2, θ = 10°.
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "hypan/engine/core/errors.h"
+#include "hypan/engine/lifting/flat_plate.h"
+
+namespace hypan::engine {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+
+TEST(FlatPlate, ShockExpansionLiftAgainstAnIndependentEvaluation) {
+  struct Case {
+    double mach, a_deg, delta_cp;
+  };
+  for (const Case& c :
+       {Case{2, 10, 0.41378924}, Case{10, 5, 0.039518096}, Case{3, 2, 0.049457123}, Case{5, 10, 0.15972512}}) {
+    EXPECT_NEAR(ShockExpansionPlateLift(c.mach, c.a_deg * kDeg, 1.4) / c.delta_cp, 1, 1e-6) << c.mach;
+    EXPECT_NEAR(ShockExpansionPlateLift(c.mach, -c.a_deg * kDeg, 1.4) / c.delta_cp, -1, 1e-6) << c.mach;
+  }
+}
+
+TEST(FlatPlate, LinearTheoryIsTheSmallIncidenceLimit) {
+  for (double mach : {1.5, 3.0, 10.0, 20.0}) {
+    EXPECT_NEAR(PlateLiftRatio(mach, 1e-4, 1.4), 1, 1e-3) << mach;
+    EXPECT_EQ(PlateLiftRatio(mach, 0, 1.4), 1);
+    EXPECT_GT(PlateLiftRatio(mach, 0.1, 1.4), 1) << mach;  // the shock side grows faster than linear
+  }
+  EXPECT_EQ(ShockExpansionPlateLift(3, 0, 1.4), 0);
+}
+
+TEST(FlatPlate, DetachedShockIsACaseError) {
+  EXPECT_THROW(ShockExpansionPlateLift(1.2, 5 * kDeg, 1.4), CaseError);  // detaches beyond 3.94°
+  EXPECT_NO_THROW(ShockExpansionPlateLift(1.2, 3.5 * kDeg, 1.4));
+}
+
+}  // namespace
+}  // namespace hypan::engine

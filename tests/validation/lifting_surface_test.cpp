@@ -1,0 +1,181 @@
+// Thin planar lifting surfaces (engine/lifting/planar_lifting_surface.h) against the exact
+// solutions of linear supersonic wing theory: every reference below is closed-form, independent of
+// the solver's code.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "hypan/engine/core/errors.h"
+#include "hypan/engine/lifting/planar_lifting_surface.h"
+
+namespace hypan::engine {
+namespace {
+
+struct FlatPlate {
+  double cn_alpha, xcp;  // per radian on the planform area; x_cp from the root leading edge
+  LiftingSurfaceMesh mesh;
+  PlanarLiftingSolution s;
+};
+FlatPlate Solve(const Planform& p, double mach, int n) {
+  LiftingSurfaceMesh m = MeshPlanform(p, mach, {n, n});
+  PlanarLiftingSolution s = SolvePlanarLifting(m, std::vector<double>(m.surface.size(), 1.0));
+  const double cn = s.lift_area / p.Area(), xcp = s.lift_moment_x / s.lift_area;
+  return {cn, xcp, std::move(m), std::move(s)};
+}
+
+// Delta wing, apex semi-angle ε with tan ε = 0.8, at M 2 (β tan ε = 1.39: supersonic leading
+// edges). Exact (e.g. Puckett & Stewart 1947, NACA Report 1049's summary): CN_α = 4/β whatever
+// the sweep; between the leading edge and the apex's Mach cone the swept two-dimensional value
+// ΔCp = 4α/sqrt(β² − tan²Λ); the loading is conical, so x_cp = 2c/3.
+TEST(LiftingSurface, SupersonicEdgeDeltaAgainstLinearTheory) {
+  const double mach = 2, B = std::sqrt(3.0), tan_eps = 0.8, tan_sweep = 1 / tan_eps;
+  const Planform delta = MirroredWing({1, 0, tan_eps, 0, tan_sweep});
+  const FlatPlate coarse = Solve(delta, mach, 8), fine = Solve(delta, mach, 16);
+  EXPECT_EQ(fine.mesh.diaphragm.size(), 0u);  // nothing outside the planform is disturbed
+  const double exact = 4 / B;
+  EXPECT_NEAR(fine.cn_alpha / exact, 1, 1e-3);                                          // 0.07 % measured
+  EXPECT_LT(std::abs(fine.cn_alpha - exact), 0.5 * std::abs(coarse.cn_alpha - exact));  // converging
+  EXPECT_NEAR(fine.xcp, 2.0 / 3.0, 1e-3);
+  int outer = 0;
+  for (std::size_t i = 0; i < fine.mesh.surface.size(); ++i) {
+    const StripQuad& q = fine.mesh.surface[i];
+    const double in_cone = std::max({q.xa0 - B * std::abs(q.y0), q.xb0 - B * std::abs(q.y0), q.xa1 - B * std::abs(q.y1),
+                                     q.xb1 - B * std::abs(q.y1)});
+    if (in_cone > 0) continue;  // some of it inside the apex's Mach cone
+    ++outer;
+    EXPECT_NEAR(fine.s.delta_cp[i], 4 / std::sqrt(B * B - tan_sweep * tan_sweep), 1e-9) << i;
+  }
+  EXPECT_GT(outer, 20);
+}
+
+// Rectangular wings of aspect ratio A with βA >= 1 (the tip Mach cones do not cross the other
+// tip): exact CN_α = (4/β)(1 − 1/(2βA)); in each tip's Mach cone ΔCp/ΔCp_2D = (2/π) asin √t,
+// t = β d/x (d from the tip, x from the leading edge), whose lift deficit is half the cone's
+// two-dimensional lift at 2c/3, so x_cp/c = (A/2 − 1/(3β)) / (A − 1/(2β)).
+TEST(LiftingSurface, RectangularWingAgainstLinearTheory) {
+  for (double mach : {2.0, 3.0}) {
+    const double B = std::sqrt(mach * mach - 1);
+    for (double A : {1.0, 2.0}) {
+      SCOPED_TRACE(testing::Message() << "M " << mach << " A " << A);
+      const Planform wing = MirroredWing({1, 1, A / 2, 0, 0});
+      const FlatPlate l = Solve(wing, mach, 16), finer = Solve(wing, mach, 24);
+      const double exact = 4 / B * (1 - 1 / (2 * B * A));
+      EXPECT_NEAR(l.cn_alpha / exact, 1, 3e-3);  // 0.18-0.24 % measured; 0.08-0.11 % on 24
+      EXPECT_NEAR(finer.cn_alpha / exact, 1, 1.5e-3);
+      EXPECT_NEAR(l.xcp, (A / 2 - 1 / (3 * B)) / (A - 1 / (2 * B)), 1e-3);
+      // Tip-cone pressures (panel mid-line averages) where only one tip's cone reaches.
+      double mean_error = 0, worst_off_le = 0;
+      for (std::size_t i = 0; i < l.mesh.surface.size(); ++i) {
+        const StripQuad& q = l.mesh.surface[i];
+        const double y = 0.5 * (q.y0 + q.y1), d = A / 2 - std::abs(y);
+        if (std::max(q.xb0, q.xb1) > B * (A - d)) continue;  // inside the other tip's cone too
+        double sum = 0;
+        const int samples = 400;
+        for (int k = 0; k < samples; ++k) {
+          const double x = q.xa0 + (q.xb0 - q.xa0) * (k + 0.5) / samples;
+          sum += 2 / std::numbers::pi * std::asin(std::sqrt(std::min(1.0, B * d / x)));
+        }
+        const double error = std::abs(l.s.delta_cp[i] * B / 4 - sum / samples);
+        mean_error += error * q.Area() / wing.Area();
+        if (q.xa0 > 0) worst_off_le = std::max(worst_off_le, error);
+      }
+      // Measured: mean 0.10-0.16 %, worst 4.2-4.8 % of the 2-D value (the tip strip, where ΔCp
+      // goes like √d); the leading-edge panel of each strip holds the corner's jump and is left out.
+      EXPECT_LT(mean_error, 2.5e-3);
+      EXPECT_LT(worst_off_le, 0.07);
+    }
+  }
+}
+
+// A single rectangular surface whose root is a free side edge is the wing of the same span.
+TEST(LiftingSurface, FreeRootEdgeIsASideEdge) {
+  const FlatPlate single = Solve(SingleSurface({1, 1, 2, 0, 0}), 2, 24);
+  const FlatPlate wing = Solve(MirroredWing({1, 1, 1, 0, 0}), 2, 12);
+  EXPECT_NEAR(single.cn_alpha / wing.cn_alpha, 1, 2e-3);
+  EXPECT_NEAR(single.xcp, wing.xcp, 1e-3);
+}
+
+// Delta wing with subsonic leading edges, tan ε = 0.4 at M 2 (β tan ε = 0.69): the diaphragm
+// ahead of the edges carries the upwash. Exact (Stewart 1946, NACA TN 1046 / Q. Appl. Math.):
+// CN_α = 2π tan ε / E(√(1 − β² tan² ε)), E the complete elliptic integral of the second kind; the
+// loading is conical, x_cp = 2c/3. The edge's inverse-square-root pressure makes this the slowest
+// case: first order in the panel size (measured −3.1, −1.7, −1.2 % on 8, 16, 24).
+TEST(LiftingSurface, SubsonicEdgeDeltaConvergesToStewart) {
+  const double B = std::sqrt(3.0), tan_eps = 0.4;
+  const Planform delta = MirroredWing({1, 0, tan_eps, 0, 1 / tan_eps});
+  const double exact = 2 * std::numbers::pi * tan_eps / std::comp_ellint_2(std::sqrt(1 - B * B * tan_eps * tan_eps));
+  double previous = 1;
+  for (int n : {8, 16, 24}) {
+    const FlatPlate l = Solve(delta, 2, n);
+    const double error = std::abs(l.cn_alpha / exact - 1);
+    EXPECT_LT(error, previous) << n;
+    previous = error;
+    EXPECT_NEAR(l.xcp, 2.0 / 3.0, 5e-3) << n;
+  }
+  EXPECT_LT(previous, 0.015);
+}
+
+// Thickness: a rectangular wing (A = 2) of double-wedge section (τ = 0.05) at M 2. Exact linear
+// theory: sources w = ±U τ; a semi-infinite sheet of constant w ending at a streamwise tip gives,
+// at distance d inside the tip and x behind where the sheet starts, Cp/(2w/Uβ) = g(βd/x) with
+// g(s) = 1/2 + asin(min(1, s))/π (the slice integrals across the Mach cone, differentiated in x);
+// the ridge at c/2 starts a second sheet of −2τ. Outside the tip cones Cp = ±2τ/β (Ackeret).
+TEST(LiftingSurface, DoubleWedgeThicknessAgainstLinearTheory) {
+  const double mach = 2, B = std::sqrt(3.0), tau = 0.05, A = 2;
+  const Planform wing = MirroredWing({1, 1, A / 2, 0, 0});
+  const LiftingSurfaceMesh m = MeshPlanform(wing, mach, {16, 16});
+  const std::vector<double> slope = SectionSlopes(wing, m, Airfoil::kDoubleWedge, tau);
+  const std::vector<double> cp = SolvePlanarThickness(m, slope);
+  auto g = [](double s) { return 0.5 + std::asin(std::min(1.0, s)) / std::numbers::pi; };
+  auto exact = [&](double x, double d) {  // Cp / (2τ/β)
+    return g(B * d / x) - (x > 0.5 ? 2 * g(B * d / (x - 0.5)) : 0.0);
+  };
+  double mean_error = 0, worst = 0, drag = 0, drag_exact = 0;
+  int two_dimensional = 0;
+  for (std::size_t i = 0; i < m.surface.size(); ++i) {
+    const StripQuad& q = m.surface[i];
+    EXPECT_NEAR(std::abs(slope[i]), tau, 1e-12);  // no quad straddles the ridge
+    const double d = A / 2 - std::abs(0.5 * (q.y0 + q.y1));
+    double sum = 0;
+    const int samples = 400;
+    for (int k = 0; k < samples; ++k) sum += exact(q.xa0 + (q.xb0 - q.xa0) * (k + 0.5) / samples, d);
+    const double e = std::abs(cp[i] * B / (2 * tau) - sum / samples);
+    if (B * std::min(d, A / 2) >= std::max(q.xb0, q.xb1)) {  // outside the tip cone
+      ++two_dimensional;
+      EXPECT_LT(e, 1e-9) << i;
+    }
+    mean_error += e * q.Area() / wing.Area();
+    worst = std::max(worst, e);
+    drag += 2 * cp[i] * slope[i] * q.Area() / wing.Area();
+  }
+  // The wave drag of exact linear theory by quadrature of the closed form over the wing.
+  const int nx = 800, ny = 800;
+  for (int ix = 0; ix < nx; ++ix)
+    for (int iy = 0; iy < ny; ++iy) {
+      const double x = (ix + 0.5) / nx, d = (iy + 0.5) / ny * (A / 2);
+      drag_exact += 2 * (2 * tau / B) * exact(x, d) * (x < 0.5 ? tau : -tau) / (nx * ny);
+    }
+  EXPECT_GT(two_dimensional, 100);
+  // w is known exactly (no diaphragm), so φ is exact and each quad's Cp is the exact mid-line
+  // mean: measured worst 4e-5 (the 400-sample mean's own error), drag within 0.03 %.
+  EXPECT_LT(mean_error, 1e-4);
+  EXPECT_LT(worst, 5e-4);
+  EXPECT_NEAR(drag / drag_exact, 1, 2e-3);
+  // The quadrature gives the two-dimensional 4τ²/β within 1e-6: in the wave drag of this section
+  // the tip cones' changes on the front and the rear half cancel (the pressures do not).
+  EXPECT_NEAR(drag_exact / (4 * tau * tau / B), 1, 1e-4);
+}
+
+TEST(LiftingSurface, RefusesWhatItDoesNotModel) {
+  const Planform swept_te = SingleSurface({1, 0.2, 1, 0, 1.5});  // tip trailing edge 0.7 behind the root's
+  EXPECT_THROW(MeshPlanform(swept_te, 1.1, {}), InputError);     // subsonic trailing edge at M 1.1
+  EXPECT_NO_THROW(MeshPlanform(swept_te, 2, {}));
+  EXPECT_THROW(MeshPlanform(MirroredWing({}), 1.0, {}), InputError);
+  EXPECT_THROW(MeshPlanform(MirroredWing({}), 2, {0, 4}), InputError);
+}
+
+}  // namespace
+}  // namespace hypan::engine
