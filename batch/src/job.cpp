@@ -502,8 +502,8 @@ void ParseFlight(const Reader& r, const toml::table& flow, bool panel_model, con
 }
 
 // [[surface]] tables (docs/lifting-surfaces.md). What the first step of the lifting-surface
-// method computes (isolated, coplanar, flat, steady) is checked here too, so a job it cannot run
-// fails before any work with the key's line.
+// method computes (isolated and coplanar surfaces; rigid pitch and plunge) is checked here too, so
+// a job it cannot run fails before any work with the key's line.
 void ParseSurfaces(const Reader& r, const toml::table& root, JobPurpose purpose, Job& job) {
   const toml::array* tables = root["surface"].as_array();
   const toml::node* kind = root["body"]["kind"].node();
@@ -597,11 +597,16 @@ void ParseSurfaces(const Reader& r, const toml::table& root, JobPurpose purpose,
     job.surfaces.push_back(s);
   }
   if (purpose != JobPurpose::kRun) return;
-  if (job.body.kind == "none" && job.Unsteady()) {
-    const toml::node* where = root["flow"]["k"].node();
-    if (!where) where = root["motion"].node();
-    r.Fail(where ? where->source() : tables->source(),
-           "isolated lifting surfaces are steady only in this step: k > 0 and [motion] are not built yet for them");
+  if (job.body.kind == "none" && job.Unsteady()) {  // rigid pitch and plunge only
+    for (const std::string& m : job.motion.rigid)
+      if (m != "pitch" && m != "plunge")
+        r.Fail(root["motion"]["rigid"].node()->source(),
+               fmt::format("rigid motion '{}' of isolated lifting surfaces is not built yet: \"pitch\" and "
+                           "\"plunge\"",
+                           m));
+    if (!job.motion.modes.empty())
+      r.Fail(root["motion"]["modes"].node()->source(),
+             "mode files on isolated lifting surfaces are not built yet: rigid pitch and plunge");
   }
   if (job.body.kind == "none" && (job.flow.flight.Viscous() || !job.flow.case_flight_key.empty())) {
     const toml::node* where = root["flow"]["reynolds_number"].node();
@@ -645,7 +650,10 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
 
   const toml::table* flow = root["flow"].as_table();
   const toml::array* explicit_cases = root["case"].as_array();
-  if (!flow && !explicit_cases && purpose == JobPurpose::kGeometry) return job;
+  if (!flow && !explicit_cases && purpose == JobPurpose::kGeometry) {
+    ParseSurfaces(r, root, purpose, job);
+    return job;
+  }
   if (!flow && !explicit_cases) throw JobError(fmt::format("{}: missing table [flow] (or [[case]] tables)", source_name));
   static const toml::table kEmpty;
   if (!flow) flow = &kEmpty;

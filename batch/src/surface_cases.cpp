@@ -1,6 +1,8 @@
 #include "hypan/batch/surface_cases.h"
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -14,6 +16,8 @@
 #include "hypan/engine/lifting/flat_plate.h"
 #include "hypan/engine/lifting/planar_lifting_surface.h"
 #include "hypan/engine/panel/loads.h"
+#include "hypan/engine/panel/unsteady_loads.h"
+#include "hypan/engine/panel_analysis.h"
 
 namespace hypan::batch {
 namespace {
@@ -128,6 +132,201 @@ MachSolution SolveMach(const SurfacePlane& p, const SurfaceSpec& s, double mach)
   return ms;
 }
 
+// The rigid motions of a harmonic group at reduced frequency k (on L_ref), each one's linear
+// lifting pressure per unit coordinate (docs/unsteady-linear.md's fields): pitch θ about
+// (pivot, 0, 0), h = θ ŷ × (X − X_p), whose normal displacement on the plane is −(x − x_p) n_z θ;
+// plunge ζ = Z/L_ref, h = ζ L_ref ẑ. The incidence is a = −(ik/L_ref + ∂/∂x)(h·n).
+struct MotionSolution {
+  std::string name;
+  std::vector<std::complex<double>> dcp;
+};
+
+std::vector<MotionSolution> SolveMotions(const SurfacePlane& p, const engine::LiftingSurfaceMesh& mesh, const Job& job,
+                                         const engine::LoadReference& ref, double k) {
+  const double kl = k / ref.length, pivot = job.motion.pivot.value_or(ref.moment_center.x()), nz = p.normal.z();
+  const kernels::HarmonicKernelOptions options{job.method.harmonic_tolerance, job.method.harmonic_max_level};
+  std::vector<MotionSolution> out;
+  for (const std::string& name : job.motion.rigid) {
+    std::vector<std::complex<double>> a(mesh.surface.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+      a[i] = name == "pitch" ? std::complex<double>(nz, nz * kl * (mesh.surface[i].CentroidX() - pivot))
+                             : std::complex<double>(0, -k * nz);
+    out.push_back({name, engine::SolvePlanarLiftingHarmonic(mesh, kl, a, options)});
+  }
+  return out;
+}
+
+// The motions' complex lifting pressures about a mean state: with model = "unified" each side's
+// share scaled by the exact surface pressure's slope over linear theory's at that side's mean
+// turning angle (lower h' + a, upper h' − a); engine/lifting/flat_plate.h.
+// Beyond a shock's detachment (within the slope's step) linear theory's 1, and `detached` is set.
+std::vector<std::complex<double>> MeanStatePressure(const MotionSolution& m, const MachSolution& ms,
+                                                    const std::vector<double>& incidence, bool corrected, double mach,
+                                                    double gamma, bool* detached = nullptr) {
+  const double limit = engine::MaxWedgeDeflection(mach, gamma) - 1e-4;
+  auto ratio = [&](double theta) {
+    if (theta < limit) return engine::WedgeSlopeRatio(mach, theta, gamma);
+    if (detached) *detached = true;
+    return 1.0;
+  };
+  std::vector<std::complex<double>> out(m.dcp.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const double factor =
+        corrected ? 0.5 * (ratio(ms.slope[i] + incidence[i]) + ratio(ms.slope[i] - incidence[i])) : 1.0;
+    out[i] = factor * m.dcp[i];
+  }
+  return out;
+}
+
+// Complex loads of a complex normal pressure (its real and imaginary parts integrate alike).
+struct ComplexLoads {
+  std::complex<double> CN, CA, CY, Cm, Cn, Cl;
+};
+ComplexLoads IntegrateComplex(const SurfacePlane& p, const SurfaceSpec& s, const engine::LiftingSurfaceMesh& m,
+                              const std::vector<std::complex<double>>& normal, const engine::LoadReference& ref) {
+  std::vector<double> re(normal.size()), im(normal.size());
+  for (std::size_t i = 0; i < normal.size(); ++i) re[i] = normal[i].real(), im[i] = normal[i].imag();
+  const engine::BodyLoads a = Integrate(p, s, m, re, {}, ref).total, b = Integrate(p, s, m, im, {}, ref).total;
+  return {{a.CN, b.CN}, {a.CA, b.CA}, {a.CY, b.CY}, {a.Cm, b.Cm}, {a.Cn, b.Cn}, {a.Cl, b.Cl}};
+}
+
+// What every Mach number and case of the job shares.
+struct SurfaceRun {
+  const Job& job;
+  const SurfaceSpec& s;
+  SurfacePlane plane;
+  engine::LoadReference ref;
+  bool corrected;  // model = "unified": the exact surface pressures' correction
+  double delta;    // deflection [rad]
+};
+
+// Each surface quad's incidence along the plane's normal: the free stream's and its surface's
+// deflection (its own normal is ±n).
+std::vector<double> PanelIncidence(const SurfaceRun& run, const MachSolution& ms, double a_free, double a_deflection) {
+  std::vector<double> out(ms.unit.size());
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = a_free + OwnSign(SurfaceOf(ms.mesh.surface[i], run.s.count)) * a_deflection;
+  return out;
+}
+
+// One (Mach, k) row: the layout and solutions (into ms, motions), the static derivatives and, with
+// pitch and plunge, the dynamic ones at α = β = 0.
+DerivativeRow SolveRow(const SurfaceRun& run, double mach, double k, MachSolution& ms,
+                       std::vector<MotionSolution>& motions) {
+  const Job& job = run.job;
+  DerivativeRow d;
+  d.mach = mach;
+  d.k = k;
+  d.choices.push_back({"lifting_surface_pressure", run.corrected ? "shock-expansion-ratio" : "linear",
+                       run.corrected ? "model = \"unified\": each side's linear Cp times the exact plane surface's "
+                                       "(oblique shock or Prandtl-Meyer) over linear theory's at its own turning "
+                                       "angle (1 as the angle -> 0)"
+                                     : "model = \"linear\": linear supersonic lifting-surface theory"});
+  try {
+    ms = SolveMach(run.plane, run.s, mach);
+    // Per unit α at α = β = 0: the plane's incidence V̂·n grows by n_z α.
+    std::vector<double> per_alpha(ms.unit.size());
+    for (std::size_t i = 0; i < per_alpha.size(); ++i) per_alpha[i] = run.plane.normal.z() * ms.unit[i];
+    const engine::BodyLoads l = Integrate(run.plane, run.s, ms.mesh, per_alpha, {}, run.ref).total;
+    d.CN_alpha = l.CN;
+    d.Cm_alpha = l.Cm;
+    d.xcp = std::abs(l.CN) > 1e-12 ? run.ref.moment_center.x() / run.ref.length - l.Cm / l.CN : 0.0;
+    if (!job.Unsteady()) return d;
+    const double k_eval = k > 0 ? k : engine::kQuasiSteadyK;
+    motions = SolveMotions(run.plane, ms.mesh, job, run.ref, k_eval);
+    auto named = [&](const char* name) {
+      return std::find_if(motions.begin(), motions.end(), [&](const MotionSolution& m) { return m.name == name; });
+    };
+    const auto pitch = named("pitch"), plunge = named("plunge");
+    if (pitch != motions.end() && plunge != motions.end()) {
+      const std::vector<double> mean(ms.unit.size(), 0.0);  // α = β = 0, no deflection
+      auto loads = [&](const MotionSolution& m) {
+        return IntegrateComplex(run.plane, run.s, ms.mesh,
+                                MeanStatePressure(m, ms, mean, run.corrected, mach, job.flow.gamma), run.ref);
+      };
+      const ComplexLoads lp = loads(*pitch), lz = loads(*plunge);
+      const engine::PitchPlungeDerivatives pd = engine::DerivativesFromPitchPlunge(lp.CN, lp.Cm, lz.CN, lz.Cm, k_eval);
+      const double rf = job.motion.rate_factor;
+      d.dynamic = DerivativeRow::Dynamic{k_eval,
+                                         rf * pd.CNq_plus_CNalphadot,
+                                         rf * pd.Cmq_plus_Cmalphadot,
+                                         rf * pd.CN_alphadot,
+                                         rf * pd.Cm_alphadot,
+                                         rf * pd.CN_q,
+                                         rf * pd.Cm_q};
+    }
+    if (k == 0) motions.clear();  // the k -> 0 derivatives only, as for bodies
+  } catch (const engine::Error& e) {
+    d.status = "failed";
+    d.message = fmt::format("{} ([[surface]] at {})", e.what(), run.s.location);
+  }
+  return d;
+}
+
+// The case's steady loads. Each side's linear Cp (thickness ± half the lifting pressure) is
+// corrected by the exact plane surface's over linear theory's at the side's own turning angle into
+// the stream (lower h' + a, upper h' − a); beyond a shock's detachment linear theory stands, said so.
+void SteadyLoads(const SurfaceRun& run, const MachSolution& ms, double mach, const std::vector<double>& incidence,
+                 double a_free, double a_deflection, double alpha, double beta, double xcp_row, CaseResult& r) {
+  const double gamma = run.job.flow.gamma;
+  std::vector<double> normal(ms.unit.size()), axial(ms.unit.size());
+  auto ratio = [&](double theta) {
+    if (theta < engine::MaxWedgeDeflection(mach, gamma)) return engine::WedgePressureRatio(mach, theta, gamma);
+    r.message = fmt::format(
+        "a surface turned {:.2f} deg into the stream is beyond its shock's detachment at M {:g}: linear theory "
+        "there, without the hypersonic correction",
+        theta / kDeg, mach);
+    return 1.0;
+  };
+  for (std::size_t i = 0; i < normal.size(); ++i) {
+    const double lift = a_free * ms.unit[i] + a_deflection * ms.deflection[i];
+    double lower = ms.thickness_cp[i] + 0.5 * lift, upper = ms.thickness_cp[i] - 0.5 * lift;
+    if (run.corrected) {
+      lower *= ratio(ms.slope[i] + incidence[i]);
+      upper *= ratio(ms.slope[i] - incidence[i]);
+    }
+    normal[i] = lower - upper;
+    axial[i] = (lower + upper) * ms.slope[i];
+  }
+  const SurfaceLoads loads = Integrate(run.plane, run.s, ms.mesh, normal, axial, run.ref);
+  engine::BodyLoads l = loads.total;
+  engine::AddWindAxisLoads(l, alpha, beta);
+  r.CN = l.CN, r.CA = l.CA, r.CY = l.CY, r.CL = l.CL, r.CD = l.CD;
+  r.Cm = l.Cm, r.Cn = l.Cn, r.Cl = l.Cl;
+  r.CA_pressure = l.CA;
+  r.xcp = std::abs(l.CN) > 1e-9 ? run.ref.moment_center.x() / run.ref.length - l.Cm / l.CN : xcp_row;
+  for (int c = 0; c < run.s.count; ++c) {
+    const engine::BodyLoads& lc = loads.per_surface[c];
+    r.components.push_back({run.plane.names[c], lc.CN, lc.CA, lc.CY, lc.Cm, lc.Cn, lc.Cl, loads.hinge[c]});
+  }
+}
+
+// The motions about the case's mean state, and the generalized forces Q_ij over the motions:
+// pitch does the work of the moment about its pivot, plunge that of CN (the rigid fields).
+void MotionLoads(const SurfaceRun& run, const MachSolution& ms, const std::vector<MotionSolution>& motions, double mach,
+                 const std::vector<double>& incidence, CaseResult& r) {
+  engine::LoadReference about_pivot = run.ref;
+  about_pivot.moment_center = {run.job.motion.pivot.value_or(run.ref.moment_center.x()), 0, 0};
+  std::vector<ComplexLoads> at_pivot;
+  bool detached = false;
+  for (const MotionSolution& m : motions) {
+    const std::vector<std::complex<double>> cp =
+        MeanStatePressure(m, ms, incidence, run.corrected, mach, run.job.flow.gamma, &detached);
+    const ComplexLoads l = IntegrateComplex(run.plane, run.s, ms.mesh, cp, run.ref);
+    r.motions.push_back({m.name, l.CN, l.CA, l.CY, l.Cm, l.Cn, l.Cl, std::nullopt});
+    at_pivot.push_back(IntegrateComplex(run.plane, run.s, ms.mesh, cp, about_pivot));
+  }
+  if (detached && r.message.empty())
+    r.message = fmt::format(
+        "a surface is turned beyond its shock's detachment at M {:g}: its motion pressures are linear theory's, "
+        "without the hypersonic correction",
+        mach);
+  for (const MotionSolution& mi : motions) {
+    r.gaf.emplace_back();
+    for (const ComplexLoads& lj : at_pivot) r.gaf.back().push_back(mi.name == "pitch" ? lj.Cm : lj.CN);
+  }
+}
+
 }  // namespace
 
 RunResult RunSurfaceJob(const Job& job) {
@@ -135,41 +334,20 @@ RunResult RunSurfaceJob(const Job& job) {
     throw JobError(
         fmt::format("{}: isolated lifting surfaces need [body] kind = \"none\" and one [[surface]] table", job.path));
   const SurfaceSpec& s = job.surfaces.front();
-  const SurfacePlane plane = MakePlane(s);
-  RunResult out;
   engine::LoadReference ref;
   ref.area = job.reference.area.value_or(s.count * s.Area());
   ref.length = job.reference.length.value_or(s.MeanAerodynamicChord());
   ref.moment_center = {job.reference.moment_center[0], job.reference.moment_center[1], job.reference.moment_center[2]};
+  const SurfaceRun run{job, s, MakePlane(s), ref, job.method.model == "unified", s.deflection_deg * kDeg};
+  RunResult out;
   out.reference_area = ref.area;
   out.reference_length = ref.length;
-  const bool corrected = job.method.model == "unified";
-  const double delta = s.deflection_deg * kDeg;
   for (double mach : job.flow.mach) {
     for (double k : job.flow.k) {
       if (job.flow.AnglesOf(mach, k).empty()) continue;
-      DerivativeRow d;
-      d.mach = mach;
-      d.k = k;
-      d.choices.push_back({"lifting_surface_pressure", corrected ? "shock-expansion-ratio" : "linear",
-                           corrected ? "model = \"unified\": each side's linear Cp times the exact plane surface's "
-                                       "(oblique shock or Prandtl-Meyer) over linear theory's at its own turning "
-                                       "angle (1 as the angle -> 0)"
-                                     : "model = \"linear\": linear supersonic lifting-surface theory"});
       MachSolution ms;
-      try {
-        ms = SolveMach(plane, s, mach);
-        // Per unit α at α = β = 0: the plane's incidence V̂·n grows by n_z α.
-        std::vector<double> per_alpha(ms.unit.size());
-        for (std::size_t i = 0; i < per_alpha.size(); ++i) per_alpha[i] = plane.normal.z() * ms.unit[i];
-        const engine::BodyLoads l = Integrate(plane, s, ms.mesh, per_alpha, {}, ref).total;
-        d.CN_alpha = l.CN;
-        d.Cm_alpha = l.Cm;
-        d.xcp = std::abs(l.CN) > 1e-12 ? ref.moment_center.x() / ref.length - l.Cm / l.CN : 0.0;
-      } catch (const engine::Error& e) {
-        d.status = "failed";
-        d.message = fmt::format("{} ([[surface]] at {})", e.what(), s.location);
-      }
+      std::vector<MotionSolution> motions;
+      const DerivativeRow d = SolveRow(run, mach, k, ms, motions);
       out.derivatives.push_back(d);
       for (const auto& [alpha_deg, beta_deg] : job.flow.AnglesOf(mach, k)) {
         CaseResult r = StartCase(mach, alpha_deg, beta_deg, k, d);
@@ -182,44 +360,11 @@ RunResult RunSurfaceJob(const Job& job) {
         // span turns its normal n to n cos δ + x̂ sin δ, so its own incidence is
         // (V̂·n) cos δ + V̂_x sin δ.
         const Eigen::Vector3d v = engine::FlowDirectionOf(a, b).v;
-        const double a_free = v.dot(plane.normal) * std::cos(delta), a_deflection = v.x() * std::sin(delta);
+        const double a_free = v.dot(run.plane.normal) * std::cos(run.delta), a_deflection = v.x() * std::sin(run.delta);
         try {
-          // Each side's linear Cp (thickness ± half the lifting pressure), corrected by the exact
-          // plane surface's over linear theory's at the side's own turning angle into the stream
-          // (lower h' + a, upper h' − a); beyond a shock's detachment linear theory stands, said so.
-          std::vector<double> normal(ms.unit.size()), axial(ms.unit.size());
-          for (std::size_t i = 0; i < normal.size(); ++i) {
-            const int c = SurfaceOf(ms.mesh.surface[i], s.count);
-            const double incidence = a_free + OwnSign(c) * a_deflection;  // along the plane's normal
-            const double lift = a_free * ms.unit[i] + a_deflection * ms.deflection[i];
-            double lower = ms.thickness_cp[i] + 0.5 * lift, upper = ms.thickness_cp[i] - 0.5 * lift;
-            if (corrected) {
-              auto ratio = [&](double theta) {
-                if (theta < engine::MaxWedgeDeflection(mach, job.flow.gamma))
-                  return engine::WedgePressureRatio(mach, theta, job.flow.gamma);
-                r.message = fmt::format(
-                    "a surface turned {:.2f} deg into the stream is beyond its shock's "
-                    "detachment at M {:g}: linear theory there, without the hypersonic correction",
-                    theta / kDeg, mach);
-                return 1.0;
-              };
-              lower *= ratio(ms.slope[i] + incidence);
-              upper *= ratio(ms.slope[i] - incidence);
-            }
-            normal[i] = lower - upper;
-            axial[i] = (lower + upper) * ms.slope[i];
-          }
-          const SurfaceLoads loads = Integrate(plane, s, ms.mesh, normal, axial, ref);
-          engine::BodyLoads l = loads.total;
-          engine::AddWindAxisLoads(l, a, b);
-          r.CN = l.CN, r.CA = l.CA, r.CY = l.CY, r.CL = l.CL, r.CD = l.CD;
-          r.Cm = l.Cm, r.Cn = l.Cn, r.Cl = l.Cl;
-          r.CA_pressure = l.CA;
-          r.xcp = std::abs(l.CN) > 1e-9 ? ref.moment_center.x() / ref.length - l.Cm / l.CN : d.xcp;
-          for (int c = 0; c < s.count; ++c) {
-            const engine::BodyLoads& lc = loads.per_surface[c];
-            r.components.push_back({plane.names[c], lc.CN, lc.CA, lc.CY, lc.Cm, lc.Cn, lc.Cl, loads.hinge[c]});
-          }
+          const std::vector<double> incidence = PanelIncidence(run, ms, a_free, a_deflection);
+          SteadyLoads(run, ms, mach, incidence, a_free, a_deflection, a, b, d.xcp, r);
+          if (!motions.empty()) MotionLoads(run, ms, motions, mach, incidence, r);
           if (r.message.empty() && std::abs(a_free) + std::abs(a_deflection) > std::sin(15 * kDeg))
             r.message = "incidence beyond 15 deg: thin-surface theory without leading-edge separation";
         } catch (const engine::Error& e) {

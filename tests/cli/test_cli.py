@@ -1447,6 +1447,33 @@ class Cli(unittest.TestCase):
         linear = self.surface_json(span=2, mach=10, alpha=5, method='[method]\nmodel = "linear"\n')["cases"][0]["CN"]
         self.assertLess(linear / exact_2d, 0.9)  # linear theory alone is 11 % low here
 
+    def test_a_pitching_wing_has_its_motion_loads_gafs_and_damping(self):
+        # Rectangle A = 4, pitch and plunge about mid-chord (the moment centre).
+        j = self.surface_json(span=2, mach="[2, 10]", alpha=0,
+                              method='k = [0, 0.2]\n[reference]\nmoment_center = [0.5, 0, 0]\n')
+        for c in j["cases"]:
+            if c["k"] == 0:
+                self.assertNotIn("motions", c)
+                continue
+            self.assertEqual(sorted(c["motions"]), ["pitch", "plunge"])
+            # GAFs of the rigid fields: pitch does the moment's work about its pivot, plunge CN's.
+            for jj, name in enumerate(c["gaf"]["modes"]):
+                m = c["motions"][name]
+                self.assertAlmostEqual(c["gaf"]["re"][0][jj], m["Cm"]["re"], places=12)
+                self.assertAlmostEqual(c["gaf"]["im"][1][jj], m["CN"]["im"], places=12)
+            # A plunge up is a downward relative flow: CN/zeta = -ik CN_alpha at low k.
+            self.assertLess(c["motions"]["plunge"]["CN"]["im"], 0)
+        rows = {(d["mach"], d["k"]): d for d in j["derivatives"]}
+        for d in rows.values():
+            self.assertEqual(d["status"], "ok", d["message"])
+            self.assertLess(d["Cmq_plus_Cmalphadot"], 0)  # damped
+        # At M 10 first-order piston theory, DeltaCp = 4 a / M with a = theta (1 + ik (x - x_p)), gives
+        # Cmq + Cmalphadot = -(4/M) int (x - 1/2)^2 dx = -1/(3M) per q c/V; linear theory departs from
+        # it by O(1/M^2) and the tips (measured 0.6 %).
+        self.assertAlmostEqual(rows[(10, 0.2)]["Cmq_plus_Cmalphadot"] / (-1 / 30), 1, delta=0.02)
+        self.assertAlmostEqual(rows[(10, 0)]["Cmq_plus_Cmalphadot"], rows[(10, 0.2)]["Cmq_plus_Cmalphadot"],
+                               delta=1e-3)
+
     def test_what_lifting_surfaces_do_not_do_yet_is_refused_with_the_line(self):
         base = '[body]\nkind = "none"\n[[surface]]\nroot_chord = 1\nspan = 1\n'
         flow = '[flow]\nmach = 2\n'
@@ -1457,7 +1484,7 @@ class Cli(unittest.TestCase):
                 (base + 'count = 4\n' + flow, "count > 2"),
                 (base + 'airfoil = "biconvex"\n' + flow, "needs thickness_ratio > 0"),
                 (base + 'thickness_ratio = 0.05\n' + flow, "needs a section"),
-                (base + flow + 'k = 0.1\n', "steady only"),
+                (base + flow + 'k = 0.1\n[motion]\nrigid = ["pitch", "yaw"]\n', "rigid motion 'yaw'"),
                 (base + flow + 'reynolds_number = 1e6\n', "skin friction"),
                 (base + 'root_chord = 2\n' + flow, "root_chord"),
                 (base + 'chordwise_panels = 500\n' + flow, "chordwise_panels"),

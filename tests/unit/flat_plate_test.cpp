@@ -34,6 +34,16 @@ TEST(FlatPlate, LinearTheoryIsTheSmallIncidenceLimit) {
   EXPECT_EQ(ShockExpansionPlateLift(3, 0, 1.4), 0);
 }
 
+TEST(FlatPlate, SlopeRatioIsTheDerivativeOfTheExactPressure) {
+  for (double mach : {2.0, 10.0}) {
+    EXPECT_NEAR(WedgeSlopeRatio(mach, 0, 1.4), 1, 1e-6) << mach;
+    const double t = 4 * kDeg, d = 1e-3, beta = std::sqrt(mach * mach - 1);
+    const double fd = (ExactWedgePressure(mach, t + d, 1.4) - ExactWedgePressure(mach, t - d, 1.4)) / (2 * d);
+    EXPECT_NEAR(WedgeSlopeRatio(mach, t, 1.4) / (fd / (2 / beta)), 1, 2e-5) << mach;  // fd: O(d²) truncation
+  }
+  EXPECT_GT(WedgeSlopeRatio(10, 4 * kDeg, 1.4), WedgeSlopeRatio(10, -4 * kDeg, 1.4));  // compression stiffens
+}
+
 TEST(FlatPlate, DetachedShockIsACaseError) {
   EXPECT_THROW(ShockExpansionPlateLift(1.2, 5 * kDeg, 1.4), CaseError);  // detaches beyond 3.94°
   EXPECT_NO_THROW(ShockExpansionPlateLift(1.2, 3.5 * kDeg, 1.4));

@@ -3,6 +3,7 @@
 // the solver's code.
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <numbers>
 #include <vector>
 
@@ -167,6 +168,86 @@ TEST(LiftingSurface, DoubleWedgeThicknessAgainstLinearTheory) {
   // The quadrature gives the two-dimensional 4τ²/β within 1e-6: in the wave drag of this section
   // the tip cones' changes on the front and the rear half cancel (the pressures do not).
   EXPECT_NEAR(drag_exact / (4 * tau * tau / B), 1, 1e-4);
+}
+
+// The harmonic problem at k = 0 is the steady one.
+TEST(LiftingSurface, HarmonicAtZeroFrequencyIsSteady) {
+  const LiftingSurfaceMesh m = MeshPlanform(MirroredWing({1, 0.5, 1, 0, 0.8}), 1.6, {8, 8});
+  ASSERT_GT(m.diaphragm.size(), 0u);
+  const std::vector<double> steady = SolvePlanarLifting(m, std::vector<double>(m.surface.size(), 1.0)).delta_cp;
+  const std::vector<std::complex<double>> harmonic =
+      SolvePlanarLiftingHarmonic(m, 0, std::vector<std::complex<double>>(m.surface.size(), 1.0));
+  for (std::size_t i = 0; i < steady.size(); ++i) {
+    EXPECT_NEAR(harmonic[i].real(), steady[i], 1e-11 * std::abs(steady[i]) + 1e-12) << i;
+    EXPECT_EQ(harmonic[i].imag(), 0) << i;
+  }
+}
+
+// Pitch about mid-chord of a rectangular wing (A = 4). Behind the tip Mach cones the domain of
+// dependence holds only the two-dimensional wing, so the lifting pressure there is the exact
+// oscillating supersonic airfoil's (Garrick & Rubinow 1946; the 3-D kernel integrated across the
+// Mach cone): φ/U = (1/β) ∫_0^x a(ξ) e^{-iλ(x-ξ)} J0(μ(x-ξ)) dξ, a = θ(1 + ik(x − x_p)),
+// ΔCp = 4(φ_x + ikφ); evaluated here by quadrature (panel means). Returns the worst departure of
+// the interior quads over 4/β, and with `piston` that from first-order piston theory ΔCp = 4a/M
+// (mean over the quads, relative).
+struct AirfoilCheck {
+  double worst = 0, piston = 0;
+  int interior = 0;
+};
+AirfoilCheck OscillatingAirfoilCheck(double mach, double k, int chordwise, int spanwise) {
+  const double B = std::sqrt(mach * mach - 1), pivot = 0.5, A = 4;
+  const double lambda = k * mach * mach / (B * B), mu = k * mach / (B * B);
+  const Planform wing = MirroredWing({1, 1, A / 2, 0, 0});
+  const LiftingSurfaceMesh m = MeshPlanform(wing, mach, {chordwise, spanwise});
+  std::vector<std::complex<double>> a(m.surface.size());
+  for (std::size_t i = 0; i < a.size(); ++i) a[i] = {1, k * (m.surface[i].CentroidX() - pivot)};
+  const std::vector<std::complex<double>> dcp = SolvePlanarLiftingHarmonic(m, k, a);
+  auto phi = [&](double x) {  // midpoint rule on 4000 intervals
+    std::complex<double> sum = 0;
+    const int n = 4000;
+    for (int j = 0; j < n; ++j) {
+      const double xi = x * (j + 0.5) / n, r = x - xi;
+      sum += std::complex<double>(1, k * (xi - pivot)) * std::polar(1.0, -lambda * r) * std::cyl_bessel_j(0.0, mu * r);
+    }
+    return sum * (x / n) / B;
+  };
+  AirfoilCheck out;
+  double piston_sum = 0, piston_norm = 0;
+  for (std::size_t i = 0; i < m.surface.size(); ++i) {
+    const StripQuad& q = m.surface[i];
+    if (A / 2 - std::max(std::abs(q.y0), std::abs(q.y1)) < q.xb0 / B) continue;  // in a tip cone
+    if (q.y0 < 0 || q.y0 > 0.5) continue;  // one strip's worth: the interior is two-dimensional
+    ++out.interior;
+    std::complex<double> mean = 0, piston = 0;
+    const int samples = 16;
+    for (int s2 = 0; s2 < samples; ++s2) {
+      const double x = q.xa0 + (q.xb0 - q.xa0) * (s2 + 0.5) / samples;
+      mean += phi(x) / double(samples);
+      piston += 4 / mach * std::complex<double>(1, k * (x - pivot)) / double(samples);
+    }
+    const std::complex<double> exact =
+        4.0 * ((phi(q.xb0) - phi(q.xa0)) / (q.xb0 - q.xa0) + std::complex<double>(0, k) * mean);
+    out.worst = std::max(out.worst, std::abs(dcp[i] - exact) / (4 / B));
+    piston_sum += std::abs(dcp[i] - piston);
+    piston_norm += std::abs(piston);
+  }
+  out.piston = piston_sum / piston_norm;
+  return out;
+}
+
+// Measured (worst over 4/β): M 2, k 0.5, 16 × 8 quads: 4e-5. M 10, 32 chordwise, 16 spanwise:
+// 2.2e-4, 2.8e-3, 2.2e-2 at k 2, 5, 10 (8 spanwise: 2.6e-4, 3.9e-3, 5.9e-2; wide strips at high
+// Mach strain the harmonic kernel's expansion of cos μR). Piston theory departs by 0.5 % at M 10,
+// k 0.5–2, and more as k/M grows (1.9 % at k 5: the J0 term).
+TEST(LiftingSurface, HarmonicPitchAgainstTheExactOscillatingAirfoil) {
+  const AirfoilCheck low = OscillatingAirfoilCheck(2, 0.5, 16, 8);
+  EXPECT_GT(low.interior, 10);
+  EXPECT_LT(low.worst, 5e-4);
+  const AirfoilCheck high = OscillatingAirfoilCheck(10, 5, 32, 16);
+  EXPECT_LT(high.worst, 5e-3);
+  const AirfoilCheck piston = OscillatingAirfoilCheck(10, 1, 16, 4);
+  EXPECT_LT(piston.worst, 1e-3);
+  EXPECT_LT(piston.piston, 0.01);
 }
 
 TEST(LiftingSurface, RefusesWhatItDoesNotModel) {

@@ -40,6 +40,13 @@ double WedgePressureRatio(double mach, double theta, double gamma) {
   return ExactWedgePressure(mach, theta, gamma) / (2 * theta / std::sqrt(mach * mach - 1));
 }
 
+double WedgeSlopeRatio(double mach, double theta, double gamma) {
+  constexpr double h = 1e-5;
+  const double slope =
+      (ExactWedgePressure(mach, theta + h, gamma) - ExactWedgePressure(mach, theta - h, gamma)) / (2 * h);
+  return slope / (2 / std::sqrt(mach * mach - 1));
+}
+
 double ShockExpansionPlateLift(double mach, double a, double gamma) {
   const double t = std::abs(a);
   return std::copysign(ExactWedgePressure(mach, t, gamma) - ExactWedgePressure(mach, -t, gamma), a);

@@ -117,6 +117,32 @@ double QuadH1(const StripQuad& q, double px, double py, double B) {
   return h1;
 }
 
+// Ψ = ∫∫ cos(μR)/R dS of the quad's part in P's upstream Mach cone (P in the plane); H1 at μ = 0.
+double QuadPsi(const StripQuad& q, double px, double py, double B, double mu,
+               const kernels::HarmonicKernelOptions& options) {
+  if (std::min(q.xa0, q.xa1) >= px) return 0;
+  const double dy = std::max({q.y0 - py, 0.0, py - q.y1});
+  if (px - std::min(q.xa0, q.xa1) < B * dy) return 0;
+  const Point3 a0{q.xa0, q.y0, 0}, b0{q.xb0, q.y0, 0}, b1{q.xb1, q.y1, 0}, a1{q.xa1, q.y1, 0}, p{px, py, 0};
+  // A point on the quad's own boundary (an edge mid-point) would be a vertex of the kernel's
+  // sub-triangles, where its R-moments are 0/0: that quad is integrated whole. R is at most the
+  // quad's size there, so the expansion's remainder ½C''(R² − s_c)² stays small.
+  const bool touching = py >= q.y0 && py <= q.y1 && px <= std::max(q.xb0, q.xb1) + 1e-12 * (q.y1 - q.y0);
+  kernels::HarmonicKernelOptions use = options;
+  if (touching) use.max_level = 0;
+  double psi = 0;
+  const double tiny = 1e-13 * (q.y1 - q.y0) * (q.y1 - q.y0);
+  auto add = [&](const Point3& a, const Point3& b, const Point3& c) {
+    const double twice_area = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+    if (twice_area <= tiny) return;
+    const kernels::SupersonicPanelFrame f = kernels::MakeSupersonicPanelFrame(a, b, c, B);
+    psi += kernels::HarmonicSourceGradient(f, a, b, c, p, false, mu, use).psi;
+  };
+  add(a0, b0, b1);
+  add(a0, b1, a1);
+  return psi;
+}
+
 // φ/U at (x, y) in the plane, z = 0+, from the incidences a = -w/U of both sets of quads.
 double Potential(const LiftingSurfaceMesh& m, const std::vector<double>& a_surface,
                  const std::vector<double>& a_diaphragm, double x, double y) {
@@ -165,6 +191,59 @@ double HalfThickness(Airfoil airfoil, double tau, double xbar) {
 }
 
 }  // namespace
+
+std::vector<std::complex<double>> SolvePlanarLiftingHarmonic(const LiftingSurfaceMesh& m, double k,
+                                                             const std::vector<std::complex<double>>& incidence,
+                                                             const kernels::HarmonicKernelOptions& options) {
+  using C = std::complex<double>;
+  if (incidence.size() != m.surface.size())
+    throw InputError("incidence",
+                     fmt::format("{} incidences for {} surface quads", incidence.size(), m.surface.size()));
+  const double B = m.B, mach2 = B * B + 1;
+  const double lambda = k * mach2 / (B * B), mu = k * std::sqrt(mach2) / (B * B);
+  const std::size_t nd = m.diaphragm.size(), ns = m.surface.size();
+  // Basis amplitudes: a(Q) = ã e^{-iλ x_Q} on each quad, ã from its centroid value.
+  std::vector<C> a_s(ns), a_d(nd, 0.0);
+  for (std::size_t j = 0; j < ns; ++j) a_s[j] = incidence[j] * std::polar(1.0, lambda * m.surface[j].CentroidX());
+  if (nd > 0) {
+    Eigen::MatrixXd psi_dd(nd, nd);
+    Eigen::MatrixXd rhs(nd, 2);
+#pragma omp parallel for schedule(dynamic, 4)
+    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(nd); ++i) {
+      const double x = m.diaphragm[i].CentroidX(), y = m.diaphragm[i].CentroidY();
+      for (std::size_t j = 0; j < nd; ++j) psi_dd(i, j) = QuadPsi(m.diaphragm[j], x, y, B, mu, options);
+      C r = 0;
+      for (std::size_t j = 0; j < ns; ++j) r -= a_s[j] * QuadPsi(m.surface[j], x, y, B, mu, options);
+      rhs(i, 0) = r.real();
+      rhs(i, 1) = r.imag();
+    }
+    const Eigen::MatrixXd sol = psi_dd.partialPivLu().solve(rhs);
+    for (std::size_t i = 0; i < nd; ++i) a_d[i] = C(sol(i, 0), sol(i, 1));
+  }
+  auto potential = [&](double x, double y) {  // φ/U
+    C sum = 0;
+    for (std::size_t j = 0; j < ns; ++j) sum += a_s[j] * QuadPsi(m.surface[j], x, y, B, mu, options);
+    for (std::size_t j = 0; j < nd; ++j) sum += a_d[j] * QuadPsi(m.diaphragm[j], x, y, B, mu, options);
+    return sum * std::polar(1.0, -lambda * x) / std::numbers::pi;
+  };
+  std::vector<C> out(ns);
+#pragma omp parallel for schedule(dynamic, 4)
+  for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(ns); ++i) {
+    const StripQuad& q = m.surface[i];
+    const double ym = 0.5 * (q.y0 + q.y1), xa = 0.5 * (q.xa0 + q.xa1), xb = 0.5 * (q.xb0 + q.xb1);
+    if (!(xb > xa)) continue;
+    // φ_x's mean exactly from the ends; φ's mean by two-point Gauss along the mid-line (φ turns by
+    // λΔx across the quad; the quad's centre, on its diagonal, is a point the kernel cannot take).
+    const C pa = potential(xa, ym), pb = potential(xb, ym);
+    C mean = 0.5 * (pa + pb);
+    if (k != 0) {
+      const double xm = 0.5 * (xa + xb), g = 0.5 * (xb - xa) / std::sqrt(3.0);
+      mean = 0.5 * (potential(xm - g, ym) + potential(xm + g, ym));
+    }
+    out[i] = 4.0 * ((pb - pa) / (xb - xa) + C(0, k) * mean);
+  }
+  return out;
+}
 
 std::vector<double> SolvePlanarThickness(const LiftingSurfaceMesh& m, const std::vector<double>& slope) {
   if (slope.size() != m.surface.size())
@@ -256,6 +335,7 @@ LiftingSurfaceMesh MeshPlanform(const Planform& p, double mach, const LiftingMes
   LiftingSurfaceMesh m;
   m.B = B;
   const double chord_scale = std::max(s.front().x_te - s.front().x_le, s.back().x_te - s.back().x_le);
+  m.chord = chord_scale;
   double first_width = 0, last_width = 0;
   for (std::size_t k = 0; k + 1 < s.size(); ++k) {
     const int n = options.spanwise;

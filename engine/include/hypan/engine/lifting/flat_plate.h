@@ -15,6 +15,11 @@ double ExactWedgePressure(double mach, double theta, double gamma);
 // the exact surface pressure at every supersonic Mach number).
 double WedgePressureRatio(double mach, double theta, double gamma);
 
+// dCp/dθ of ExactWedgePressure (central difference, step 1e-5 rad) over linear theory's 2/β: the
+// factor of a small harmonic change of the turning angle about θ (1 at θ = 0). Throws CaseError
+// where θ + 1e-5 is beyond the detachment.
+double WedgeSlopeRatio(double mach, double theta, double gamma);
+
 // The flat plate at incidence a [rad]: ΔCp = Cp_windward − Cp_leeward (odd in a), and its ratio to
 // linear theory's 4a/β (1 as a -> 0). Throws CaseError beyond the shock's detachment.
 double ShockExpansionPlateLift(double mach, double a, double gamma);

@@ -20,8 +20,11 @@
 // Axes: x downstream, y spanwise, z up (lift positive along +z for a > 0). The wake is not
 // modelled, so a subsonic trailing edge (one whose downstream Mach cones reach the surface) is
 // refused.
+#include <complex>
 #include <cstddef>
 #include <vector>
+
+#include "hypan/kernels/harmonic_influence.h"
 
 namespace hypan::engine {
 
@@ -63,6 +66,7 @@ struct LiftingSurfaceMesh {
   std::vector<StripQuad> surface;    // the planform's quads, chordwise runs strip by strip
   std::vector<StripQuad> diaphragm;  // the disturbed plane outside the planform where Δφ = 0
   double B = 0;                      // sqrt(M^2 - 1) the diaphragm was laid out for
+  double chord = 0;                  // the longest end chord: the length scale
 };
 // The diaphragm's system is dense: beyond this many quads (a 460 MB matrix) a layout is refused.
 inline constexpr std::size_t kMaxDiaphragmQuads = 7500;
@@ -79,6 +83,18 @@ struct PlanarLiftingSolution {
 // `incidence`: the local incidence a = -w/U of each surface quad [rad] (a flat plate at α:
 // all α). Linear in it.
 PlanarLiftingSolution SolvePlanarLifting(const LiftingSurfaceMesh& mesh, const std::vector<double>& incidence);
+
+// The harmonic problem, time factor e^{iωt}, reduced frequency k = ω/U on the mesh's length unit
+// (docs/lifting-surfaces.md, "Harmonic"): the frequency-domain source integral
+//   φ(P) = -(1/π) ∫∫ w(Q) e^{-iλ(x_P - x_Q)} cos(μR)/R dS,   λ = k M²/β², μ = k M/β²,
+// the body panels' harmonic kernel Ψ (kernels/harmonic_influence.h) with each quad's w taken as
+// its centroid value times e^{-iλ(x_Q - x_c)} (the phase carried in the basis). φ = 0 on the
+// diaphragm as in the steady problem; ΔCp = 4(φ_x + ikφ)/U, from the edge potentials and their
+// mean. `incidence`: the complex a = -w/U of each surface quad at its centroid. At k = 0 it is
+// SolvePlanarLifting's ΔCp.
+std::vector<std::complex<double>> SolvePlanarLiftingHarmonic(const LiftingSurfaceMesh& mesh, double k,
+                                                             const std::vector<std::complex<double>>& incidence,
+                                                             const kernels::HarmonicKernelOptions& options = {});
 
 // The symmetric (thickness) problem: the Cp of each surface quad, the same on both sides, for the
 // upper side's slope h' = dh/dx of each quad (the lower side is its mirror image), from the
