@@ -12,7 +12,7 @@
 #   viscous/     skin friction of a flight condition: flat-plate laws, running lengths, wall shear;
 #                the base-pressure correlation; the displacement thickness and displacement body
 #   lifting/     thin lifting surfaces: planforms, their diaphragm, the linear supersonic lifting pressure,
-#                the exact flat plate of its hypersonic correction
+#                the exact flat plate and the per-side hypersonic correction
 #   panel_analysis.h  the analysis API that runs them for one body
 add_library(hypan_engine STATIC
   src/core/flow_axes.cpp
@@ -56,6 +56,7 @@ add_library(hypan_engine STATIC
   src/viscous/vertex_graph.cpp
   src/lifting/planar_lifting_surface.cpp
   src/lifting/flat_plate.cpp
+  src/lifting/surface_correction.cpp
   src/panel_analysis.cpp
 )
 add_library(hypan::engine ALIAS hypan_engine)

@@ -73,6 +73,14 @@ add_test(NAME python_cone_derivatives
 set_tests_properties(python_cone_derivatives PROPERTIES LABELS unit
                      PASS_REGULAR_EXPRESSION "wrote .*cone_cn_alpha.png")
 
+# The lifting-surface report (python/lifting_surface_validation.py) into a temporary folder: its
+# plots and tables from hypan run --json (about 16 s; slow: not under the sanitizers).
+add_test(NAME python_lifting_surface_validation
+         COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/python/lifting_surface_validation.py
+                 --hypan $<TARGET_FILE:hypan> --out ${CMAKE_CURRENT_BINARY_DIR}/validation_lifting)
+set_tests_properties(python_lifting_surface_validation PROPERTIES LABELS "validation;slow"
+                     PASS_REGULAR_EXPRESSION "wrote .*lifting_surfaces.md")
+
 # The independent 3-D space-marching Euler reference (python/space_marching_euler.py): its coarse
 # self-check on a 10 deg cone at M 3 against the exact first-order cone theory (2 %, about 10 s).
 add_test(NAME python_euler_reference_self_test

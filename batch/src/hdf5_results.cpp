@@ -446,8 +446,9 @@ void ReadMotions(hid_t file, std::vector<CaseResult>& cases) {
     return cases[static_cast<std::size_t>(i)];
   };
   for (const auto& r : ReadTable<MotionRowH5>(file, "motions", mt)) {
-    CaseResult::MotionLoads m{Get(r.motion), {r.CN_re, r.CN_im}, {r.CA_re, r.CA_im}, {r.CY_re, r.CY_im},
-                              {r.Cm_re, r.Cm_im}, {r.Cn_re, r.Cn_im}, {r.Cl_re, r.Cl_im}, std::nullopt};
+    CaseResult::MotionLoads m{Get(r.motion),      {r.CN_re, r.CN_im}, {r.CA_re, r.CA_im},
+                              {r.CY_re, r.CY_im}, {r.Cm_re, r.Cm_im}, {r.Cn_re, r.Cn_im},
+                              {r.Cl_re, r.Cl_im}, std::nullopt,       {}};
     if (hinge) m.Ch = std::complex<double>(r.Ch_re, r.Ch_im);
     at(r.case_index).motions.push_back(m);
   }

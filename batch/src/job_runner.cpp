@@ -54,6 +54,8 @@ void CheckCase(CaseResult& c) {
     for (const auto& [name, v] : {std::pair<const char*, std::complex<double>>{"CN", m.CN}, {"Cm", m.Cm}, {"CA", m.CA},
                                   {"CY", m.CY}, {"Cn", m.Cn}, {"Cl", m.Cl}})
       bad.Check(m.name + " " + name, v);
+  for (const auto& m : c.motions)
+    for (const auto& [name, ch] : m.component_Ch) bad.Check(m.name + " " + name + " Ch", ch);
   for (std::size_t i = 0; i < c.gaf.size(); ++i)
     for (std::size_t j = 0; j < c.gaf[i].size(); ++j) bad.Check(fmt::format("Q[{}][{}]", i, j), c.gaf[i][j]);
   bad.FailIfAny(c);
@@ -71,6 +73,7 @@ void BlankCase(CaseResult& c) {
   for (auto& m : c.motions) {
     m.CN = m.CA = m.CY = m.Cm = m.Cn = m.Cl = z;
     if (m.Ch) m.Ch = z;
+    for (auto& [_, ch] : m.component_Ch) ch = z;
   }
   for (auto& row : c.gaf)
     for (auto& q : row) q = z;

@@ -319,9 +319,15 @@ void AddMotionLoads(PanelRun& run, const engine::HarmonicPoint& h, const engine:
   }
   for (std::size_t m = 0; m < motions.size(); ++m) {
     const engine::ComplexBodyLoads& l = ml.loads[m];
-    r.motions.push_back({motions[m].name, ComplexOf(l, &engine::BodyLoads::CN), ComplexOf(l, &engine::BodyLoads::CA),
-                         ComplexOf(l, &engine::BodyLoads::CY), ComplexOf(l, &engine::BodyLoads::Cm),
-                         ComplexOf(l, &engine::BodyLoads::Cn), ComplexOf(l, &engine::BodyLoads::Cl), ml.Ch[m]});
+    r.motions.push_back({motions[m].name,
+                         ComplexOf(l, &engine::BodyLoads::CN),
+                         ComplexOf(l, &engine::BodyLoads::CA),
+                         ComplexOf(l, &engine::BodyLoads::CY),
+                         ComplexOf(l, &engine::BodyLoads::Cm),
+                         ComplexOf(l, &engine::BodyLoads::Cn),
+                         ComplexOf(l, &engine::BodyLoads::Cl),
+                         ml.Ch[m],
+                         {}});
   }
   if (run.options.keep_cp) {
     std::vector<std::complex<double>> flat;

@@ -129,6 +129,11 @@ nlohmann::json RunResultJson(const RunResult& r) {
         nlohmann::json mj{{"CN", ComplexJson(m.CN)}, {"CA", ComplexJson(m.CA)}, {"CY", ComplexJson(m.CY)},
                           {"Cm", ComplexJson(m.Cm)}, {"Cn", ComplexJson(m.Cn)}, {"Cl", ComplexJson(m.Cl)}};
         if (m.Ch) mj["Ch"] = ComplexJson(*m.Ch);
+        if (!m.component_Ch.empty()) {
+          nlohmann::json comps = nlohmann::json::object();
+          for (const auto& [name, ch] : m.component_Ch) comps[name] = {{"Ch", ComplexJson(ch)}};
+          mj["components"] = comps;
+        }
         motions[m.name] = mj;
         names.push_back(m.name);
       }

@@ -12,9 +12,8 @@
 
 #include "hypan/engine/core/errors.h"
 #include "hypan/engine/core/flow_axes.h"
-#include "hypan/engine/gas/perfect_gas.h"
-#include "hypan/engine/lifting/flat_plate.h"
 #include "hypan/engine/lifting/planar_lifting_surface.h"
+#include "hypan/engine/lifting/surface_correction.h"
 #include "hypan/engine/panel/loads.h"
 #include "hypan/engine/panel/unsteady_loads.h"
 #include "hypan/engine/panel_analysis.h"
@@ -62,8 +61,9 @@ struct SurfaceLoads {
 };
 
 // Body-axis loads about the reference of per-quad force coefficients: `normal` (Cp_lower −
-// Cp_upper) along the plane's normal and `axial` ((Cp_upper + Cp_lower) h', the sections' slopes
-// facing the stream) along x̂.
+// Cp_upper) along the surface's normal and `axial` ((Cp_upper + Cp_lower) h', the sections' slopes
+// facing the stream) along x̂. A deflected surface's normal is n cos δ + x̂ sin δ in its own sense
+// (±n): its normal force also pushes aft.
 SurfaceLoads Integrate(const SurfacePlane& p, const SurfaceSpec& s, const engine::LiftingSurfaceMesh& m,
                        const std::vector<double>& normal, const std::vector<double>& axial,
                        const engine::LoadReference& ref) {
@@ -71,13 +71,15 @@ SurfaceLoads Integrate(const SurfacePlane& p, const SurfaceSpec& s, const engine
   out.per_surface.resize(s.count);
   out.hinge.assign(s.count, 0.0);
   std::vector<Eigen::Vector3d> force(s.count, Eigen::Vector3d::Zero()), moment(s.count, Eigen::Vector3d::Zero());
+  const double delta = s.deflection_deg * kDeg;
   for (std::size_t i = 0; i < m.surface.size(); ++i) {
     const engine::StripQuad& q = m.surface[i];
     const int k = SurfaceOf(q, s.count);
     const double f = normal[i] * q.Area();
     const double x = q.CentroidX();
     const Eigen::Vector3d r = Eigen::Vector3d(x, 0, 0) + q.CentroidY() * p.span_dir;
-    const Eigen::Vector3d fv = f * p.normal + (axial.empty() ? 0.0 : axial[i] * q.Area()) * Eigen::Vector3d::UnitX();
+    const double fx = f * OwnSign(k) * std::sin(delta) + (axial.empty() ? 0.0 : axial[i] * q.Area());
+    const Eigen::Vector3d fv = f * std::cos(delta) * p.normal + fx * Eigen::Vector3d::UnitX();
     force[k] += fv;
     moment[k] += (r - ref.moment_center).cross(fv);
     // About the span axis through hinge_x: the in-plane axial force has no arm.
@@ -158,36 +160,35 @@ std::vector<MotionSolution> SolveMotions(const SurfacePlane& p, const engine::Li
 
 // The motions' complex lifting pressures about a mean state: with model = "unified" each side's
 // share scaled by the exact surface pressure's slope over linear theory's at that side's mean
-// turning angle (lower h' + a, upper h' − a); engine/lifting/flat_plate.h.
-// Beyond a shock's detachment (within the slope's step) linear theory's 1, and `detached` is set.
-std::vector<std::complex<double>> MeanStatePressure(const MotionSolution& m, const MachSolution& ms,
-                                                    const std::vector<double>& incidence, bool corrected, double mach,
-                                                    double gamma, bool* detached = nullptr) {
-  const double limit = engine::MaxWedgeDeflection(mach, gamma) - 1e-4;
-  auto ratio = [&](double theta) {
-    if (theta < limit) return engine::WedgeSlopeRatio(mach, theta, gamma);
-    if (detached) *detached = true;
-    return 1.0;
-  };
-  std::vector<std::complex<double>> out(m.dcp.size());
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const double factor =
-        corrected ? 0.5 * (ratio(ms.slope[i] + incidence[i]) + ratio(ms.slope[i] - incidence[i])) : 1.0;
-    out[i] = factor * m.dcp[i];
-  }
+// turning angle (engine/lifting/surface_correction.h). Beyond a shock's detachment linear
+// theory's 1, and `detached` is set.
+std::vector<std::complex<double>> MeanStatePressure(const engine::Planform& p, const MotionSolution& m,
+                                                    const MachSolution& ms, const std::vector<double>& incidence,
+                                                    bool corrected, double mach, double gamma,
+                                                    bool* detached = nullptr) {
+  std::vector<std::complex<double>> out = m.dcp;
+  if (!corrected) return out;
+  const engine::SideRatios r =
+      engine::ExactSurfaceRatios(p, ms.mesh, mach, gamma, incidence, ms.slope, engine::CorrectionKind::kSlope);
+  if (detached && r.detached_angle_deg > 0) *detached = true;
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] *= 0.5 * (r.lower[i] + r.upper[i]);
   return out;
 }
 
 // Complex loads of a complex normal pressure (its real and imaginary parts integrate alike).
 struct ComplexLoads {
   std::complex<double> CN, CA, CY, Cm, Cn, Cl;
+  std::vector<std::complex<double>> hinge;  // per surface
 };
 ComplexLoads IntegrateComplex(const SurfacePlane& p, const SurfaceSpec& s, const engine::LiftingSurfaceMesh& m,
                               const std::vector<std::complex<double>>& normal, const engine::LoadReference& ref) {
   std::vector<double> re(normal.size()), im(normal.size());
   for (std::size_t i = 0; i < normal.size(); ++i) re[i] = normal[i].real(), im[i] = normal[i].imag();
-  const engine::BodyLoads a = Integrate(p, s, m, re, {}, ref).total, b = Integrate(p, s, m, im, {}, ref).total;
-  return {{a.CN, b.CN}, {a.CA, b.CA}, {a.CY, b.CY}, {a.Cm, b.Cm}, {a.Cn, b.Cn}, {a.Cl, b.Cl}};
+  const SurfaceLoads lr = Integrate(p, s, m, re, {}, ref), li = Integrate(p, s, m, im, {}, ref);
+  const engine::BodyLoads &a = lr.total, &b = li.total;
+  ComplexLoads out{{a.CN, b.CN}, {a.CA, b.CA}, {a.CY, b.CY}, {a.Cm, b.Cm}, {a.Cn, b.Cn}, {a.Cl, b.Cl}, {}};
+  for (std::size_t c = 0; c < lr.hinge.size(); ++c) out.hinge.emplace_back(lr.hinge[c], li.hinge[c]);
+  return out;
 }
 
 // What every Mach number and case of the job shares.
@@ -242,7 +243,8 @@ DerivativeRow SolveRow(const SurfaceRun& run, double mach, double k, MachSolutio
       const std::vector<double> mean(ms.unit.size(), 0.0);  // α = β = 0, no deflection
       auto loads = [&](const MotionSolution& m) {
         return IntegrateComplex(run.plane, run.s, ms.mesh,
-                                MeanStatePressure(m, ms, mean, run.corrected, mach, job.flow.gamma), run.ref);
+                                MeanStatePressure(run.plane.planform, m, ms, mean, run.corrected, mach, job.flow.gamma),
+                                run.ref);
       };
       const ComplexLoads lp = loads(*pitch), lz = loads(*plunge);
       const engine::PitchPlungeDerivatives pd = engine::DerivativesFromPitchPlunge(lp.CN, lp.Cm, lz.CN, lz.Cm, k_eval);
@@ -265,26 +267,25 @@ DerivativeRow SolveRow(const SurfaceRun& run, double mach, double k, MachSolutio
 
 // The case's steady loads. Each side's linear Cp (thickness ± half the lifting pressure) is
 // corrected by the exact plane surface's over linear theory's at the side's own turning angle into
-// the stream (lower h' + a, upper h' − a); beyond a shock's detachment linear theory stands, said so.
+// the stream (engine/lifting/surface_correction.h); beyond a shock's detachment linear theory
+// stands, said so.
 void SteadyLoads(const SurfaceRun& run, const MachSolution& ms, double mach, const std::vector<double>& incidence,
                  double a_free, double a_deflection, double alpha, double beta, double xcp_row, CaseResult& r) {
-  const double gamma = run.job.flow.gamma;
   std::vector<double> normal(ms.unit.size()), axial(ms.unit.size());
-  auto ratio = [&](double theta) {
-    if (theta < engine::MaxWedgeDeflection(mach, gamma)) return engine::WedgePressureRatio(mach, theta, gamma);
-    r.message = fmt::format(
-        "a surface turned {:.2f} deg into the stream is beyond its shock's detachment at M {:g}: linear theory "
-        "there, without the hypersonic correction",
-        theta / kDeg, mach);
-    return 1.0;
-  };
+  engine::SideRatios ratios{std::vector<double>(normal.size(), 1.0), std::vector<double>(normal.size(), 1.0)};
+  if (run.corrected) {
+    ratios = engine::ExactSurfaceRatios(run.plane.planform, ms.mesh, mach, run.job.flow.gamma, incidence, ms.slope,
+                                        engine::CorrectionKind::kPressure);
+    if (ratios.detached_angle_deg > 0)
+      r.message = fmt::format(
+          "a surface turned {:.2f} deg into the stream (at M {:.3g} in the plane the correction takes) is beyond "
+          "its shock's detachment: linear theory there, without the hypersonic correction",
+          ratios.detached_angle_deg, ratios.detached_mach);
+  }
   for (std::size_t i = 0; i < normal.size(); ++i) {
     const double lift = a_free * ms.unit[i] + a_deflection * ms.deflection[i];
-    double lower = ms.thickness_cp[i] + 0.5 * lift, upper = ms.thickness_cp[i] - 0.5 * lift;
-    if (run.corrected) {
-      lower *= ratio(ms.slope[i] + incidence[i]);
-      upper *= ratio(ms.slope[i] - incidence[i]);
-    }
+    const double lower = ratios.lower[i] * (ms.thickness_cp[i] + 0.5 * lift);
+    const double upper = ratios.upper[i] * (ms.thickness_cp[i] - 0.5 * lift);
     normal[i] = lower - upper;
     axial[i] = (lower + upper) * ms.slope[i];
   }
@@ -311,9 +312,10 @@ void MotionLoads(const SurfaceRun& run, const MachSolution& ms, const std::vecto
   bool detached = false;
   for (const MotionSolution& m : motions) {
     const std::vector<std::complex<double>> cp =
-        MeanStatePressure(m, ms, incidence, run.corrected, mach, run.job.flow.gamma, &detached);
+        MeanStatePressure(run.plane.planform, m, ms, incidence, run.corrected, mach, run.job.flow.gamma, &detached);
     const ComplexLoads l = IntegrateComplex(run.plane, run.s, ms.mesh, cp, run.ref);
-    r.motions.push_back({m.name, l.CN, l.CA, l.CY, l.Cm, l.Cn, l.Cl, std::nullopt});
+    r.motions.push_back({m.name, l.CN, l.CA, l.CY, l.Cm, l.Cn, l.Cl, std::nullopt, {}});
+    for (int c = 0; c < run.s.count; ++c) r.motions.back().component_Ch.emplace_back(run.plane.names[c], l.hinge[c]);
     at_pivot.push_back(IntegrateComplex(run.plane, run.s, ms.mesh, cp, about_pivot));
   }
   if (detached && r.message.empty())

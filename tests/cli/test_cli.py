@@ -1401,7 +1401,10 @@ class Cli(unittest.TestCase):
                                                      method='[method]\nmodel = "linear"\n')["cases"][0]
         deflected = one("deflection_deg = 2\n", 0)
         pitched = one("", 2)
-        self.assertAlmostEqual(deflected["CN"], pitched["CN"], places=10)
+        # The deflected surface's normal force, along its tilted normal n cos d + x sin d, equals the
+        # pitched one's (along the wind's normal there): in body axes it splits into CN and CA.
+        self.assertAlmostEqual(math.hypot(deflected["CN"], deflected["CA"]), pitched["CN"], places=10)
+        self.assertAlmostEqual(deflected["CA"], deflected["CN"] * math.tan(math.radians(2)), places=12)
         self.assertGreater(deflected["CN"], 0)
         # Two surfaces deflected alike in their own senses roll the wing and do not lift it.
         both = self.surface_json(count=2, extra="deflection_deg = 2\n", alpha=0)["cases"][0]
@@ -1463,6 +1466,13 @@ class Cli(unittest.TestCase):
                 self.assertAlmostEqual(c["gaf"]["im"][1][jj], m["CN"]["im"], places=12)
             # A plunge up is a downward relative flow: CN/zeta = -ik CN_alpha at low k.
             self.assertLess(c["motions"]["plunge"]["CN"]["im"], 0)
+            # Each surface's hinge moment per unit motion: with the hinge line at the moment centre
+            # the first surface's is its half of Cm; its mirror image counts it in its own sense.
+            for m in c["motions"].values():
+                ch = m["components"]
+                for part in ["re", "im"]:
+                    self.assertAlmostEqual(ch["wing_1"]["Ch"][part], m["Cm"][part] / 2, places=7)
+                    self.assertAlmostEqual(ch["wing_2"]["Ch"][part], -m["Cm"][part] / 2, places=7)
         rows = {(d["mach"], d["k"]): d for d in j["derivatives"]}
         for d in rows.values():
             self.assertEqual(d["status"], "ok", d["message"])

@@ -10,7 +10,9 @@
 #include <gtest/gtest.h>
 
 #include "hypan/engine/core/errors.h"
+#include "hypan/engine/lifting/flat_plate.h"
 #include "hypan/engine/lifting/planar_lifting_surface.h"
+#include "hypan/engine/lifting/surface_correction.h"
 
 namespace hypan::engine {
 namespace {
@@ -237,8 +239,9 @@ AirfoilCheck OscillatingAirfoilCheck(double mach, double k, int chordwise, int s
 
 // Measured (worst over 4/β): M 2, k 0.5, 16 × 8 quads: 4e-5. M 10, 32 chordwise, 16 spanwise:
 // 2.2e-4, 2.8e-3, 2.2e-2 at k 2, 5, 10 (8 spanwise: 2.6e-4, 3.9e-3, 5.9e-2; wide strips at high
-// Mach strain the harmonic kernel's expansion of cos μR). Piston theory departs by 0.5 % at M 10,
-// k 0.5–2, and more as k/M grows (1.9 % at k 5: the J0 term).
+// Mach strain the harmonic kernel's expansion of cos μR). First-order piston theory departs by
+// 0.5 % at M 10, k 0.5–2, and by more at larger k — as the exact airfoil does (1.9 % at k 5, 8 % at
+// k 20), which reaches piston theory only as k → ∞.
 TEST(LiftingSurface, HarmonicPitchAgainstTheExactOscillatingAirfoil) {
   const AirfoilCheck low = OscillatingAirfoilCheck(2, 0.5, 16, 8);
   EXPECT_GT(low.interior, 10);
@@ -248,6 +251,53 @@ TEST(LiftingSurface, HarmonicPitchAgainstTheExactOscillatingAirfoil) {
   const AirfoilCheck piston = OscillatingAirfoilCheck(10, 1, 16, 4);
   EXPECT_LT(piston.worst, 1e-3);
   EXPECT_LT(piston.piston, 0.01);
+}
+
+// The correction on a swept supersonic edge. Between the leading edge and the Mach cones of the
+// planform's corners an infinite swept plate's exact flow is the two-dimensional one normal to the
+// edge (sweep independence): ΔCp = cos²Λ ΔCp_n(M cos Λ, atan(tan α / cos Λ)), the exact plate of
+// flat_plate.h (checked on its own against an independent evaluation). Parallelogram wing, Λ = 45°,
+// M 6, α = 5°: the correction in the normal plane reproduces it (its ratio is the exact pressure
+// at atan(tan α / cos Λ) over linear theory's at α / cos Λ).
+TEST(LiftingSurface, SweptEdgeCorrectionIsTheExactSweptPlate) {
+  const double mach = 6, B = std::sqrt(35.0), alpha = 5 * std::numbers::pi / 180, tan_sweep = 1;
+  const double cos_sweep = 1 / std::sqrt(2.0);
+  const Planform wing = MirroredWing({1, 1, 1, 0, tan_sweep});
+  const LiftingSurfaceMesh m = MeshPlanform(wing, mach, {16, 16});
+  const std::vector<double> dcp = SolvePlanarLifting(m, std::vector<double>(m.surface.size(), alpha)).delta_cp;
+  const std::vector<double> zero(m.surface.size(), 0.0), incidence(m.surface.size(), alpha);
+  const SideRatios r = ExactSurfaceRatios(wing, m, mach, 1.4, incidence, zero, CorrectionKind::kPressure);
+  const double exact =
+      0.5 * ShockExpansionPlateLift(mach * cos_sweep, std::atan(std::tan(alpha) / cos_sweep), 1.4);  // cos²Λ = ½
+  const double streamwise = 4 * alpha / std::sqrt(B * B - tan_sweep * tan_sweep) * PlateLiftRatio(mach, alpha, 1.4);
+  int two_dimensional = 0;
+  for (std::size_t i = 0; i < m.surface.size(); ++i) {
+    const StripQuad& q = m.surface[i];
+    // Outside the root's Mach cone (apex at the origin) and the tips' (apexes at x = 1, |y| = 1).
+    const double ymin = std::min(std::abs(q.y0), std::abs(q.y1)), ymax = std::max(std::abs(q.y0), std::abs(q.y1));
+    const double xmax = std::max(q.xb0, q.xb1);
+    if (q.y0 < 0 && q.y1 > 0) continue;
+    if (xmax > B * ymin || xmax - 1 > B * (1 - ymax)) continue;
+    ++two_dimensional;
+    EXPECT_NEAR(dcp[i], 4 * alpha / std::sqrt(B * B - tan_sweep * tan_sweep), 1e-9) << i;  // linear: exact
+    const double corrected = 0.5 * dcp[i] * (r.lower[i] + r.upper[i]);
+    EXPECT_NEAR(corrected / exact, 1, 1e-6) << i;
+  }
+  EXPECT_GT(two_dimensional, 50);
+  // Measured: the streamwise plane's ratio misses by +0.42 % here (M 6, 45°, 5°), +4.6 % at 60°, 10°
+  // (linear theory alone: −4.1 %, −10.7 %).
+  EXPECT_GT(std::abs(streamwise / exact - 1), 0.003);
+  EXPECT_EQ(r.detached_angle_deg, 0);
+  // The harmonic form (slope ratios) is the derivative of the corrected pressure in the incidence.
+  const double h = 1e-4;
+  auto corrected_at = [&](double a, CorrectionKind kind) {
+    const SideRatios ra = ExactSurfaceRatios(wing, m, mach, 1.4, std::vector<double>(m.surface.size(), a), zero, kind);
+    return 0.5 * (ra.lower[m.surface.size() / 2] + ra.upper[m.surface.size() / 2]);
+  };
+  const double fd = ((alpha + h) * corrected_at(alpha + h, CorrectionKind::kPressure) -
+                     (alpha - h) * corrected_at(alpha - h, CorrectionKind::kPressure)) /
+                    (2 * h);
+  EXPECT_NEAR(corrected_at(alpha, CorrectionKind::kSlope) / fd, 1, 1e-5);
 }
 
 TEST(LiftingSurface, RefusesWhatItDoesNotModel) {

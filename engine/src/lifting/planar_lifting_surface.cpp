@@ -1,6 +1,7 @@
 #include "hypan/engine/lifting/planar_lifting_surface.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -99,31 +100,33 @@ void AddSideDiaphragm(const Planform& p, double B, const PlanformStation& end, d
   }
 }
 
+// Calls f(a, b, c, p) for the quad's two triangles (a0 b0 b1, a0 b1 a1; a zero-area one left
+// out) with P in the plane, unless P's upstream Mach cone cannot reach the quad (quick reject).
+template <class F>
+void ForEachTriangle(const StripQuad& q, double px, double py, double B, F&& f) {
+  if (std::min(q.xa0, q.xa1) >= px) return;
+  const double dy = std::max({q.y0 - py, 0.0, py - q.y1});
+  if (px - std::min(q.xa0, q.xa1) < B * dy) return;
+  const Point3 a0{q.xa0, q.y0, 0}, b0{q.xb0, q.y0, 0}, b1{q.xb1, q.y1, 0}, a1{q.xa1, q.y1, 0}, p{px, py, 0};
+  const double tiny = 1e-13 * (q.y1 - q.y0) * (q.y1 - q.y0);
+  for (const auto& [a, b, c] : {std::array{a0, b0, b1}, std::array{a0, b1, a1}}) {
+    const double twice_area = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+    if (twice_area > tiny) f(a, b, c, p);
+  }
+}
+
 // H1 = ∫∫ dS/R of the quad's part in P's upstream Mach cone (P in the plane).
 double QuadH1(const StripQuad& q, double px, double py, double B) {
-  if (std::min(q.xa0, q.xa1) >= px) return 0;
-  const double dy = std::max({q.y0 - py, 0.0, py - q.y1});
-  if (px - std::min(q.xa0, q.xa1) < B * dy) return 0;
-  const Point3 a0{q.xa0, q.y0, 0}, b0{q.xb0, q.y0, 0}, b1{q.xb1, q.y1, 0}, a1{q.xa1, q.y1, 0}, p{px, py, 0};
   double h1 = 0;
-  const double tiny = 1e-13 * (q.y1 - q.y0) * (q.y1 - q.y0);
-  auto add = [&](const Point3& a, const Point3& b, const Point3& c) {
-    const double twice_area = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
-    if (twice_area <= tiny) return;
+  ForEachTriangle(q, px, py, B, [&](const Point3& a, const Point3& b, const Point3& c, const Point3& p) {
     h1 += kernels::SupersonicTriangleInfluence(a, b, c, p, B).H1;
-  };
-  add(a0, b0, b1);
-  add(a0, b1, a1);
+  });
   return h1;
 }
 
 // Ψ = ∫∫ cos(μR)/R dS of the quad's part in P's upstream Mach cone (P in the plane); H1 at μ = 0.
 double QuadPsi(const StripQuad& q, double px, double py, double B, double mu,
                const kernels::HarmonicKernelOptions& options) {
-  if (std::min(q.xa0, q.xa1) >= px) return 0;
-  const double dy = std::max({q.y0 - py, 0.0, py - q.y1});
-  if (px - std::min(q.xa0, q.xa1) < B * dy) return 0;
-  const Point3 a0{q.xa0, q.y0, 0}, b0{q.xb0, q.y0, 0}, b1{q.xb1, q.y1, 0}, a1{q.xa1, q.y1, 0}, p{px, py, 0};
   // A point on the quad's own boundary (an edge mid-point) would be a vertex of the kernel's
   // sub-triangles, where its R-moments are 0/0: that quad is integrated whole. R is at most the
   // quad's size there, so the expansion's remainder ½C''(R² − s_c)² stays small.
@@ -131,15 +134,10 @@ double QuadPsi(const StripQuad& q, double px, double py, double B, double mu,
   kernels::HarmonicKernelOptions use = options;
   if (touching) use.max_level = 0;
   double psi = 0;
-  const double tiny = 1e-13 * (q.y1 - q.y0) * (q.y1 - q.y0);
-  auto add = [&](const Point3& a, const Point3& b, const Point3& c) {
-    const double twice_area = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
-    if (twice_area <= tiny) return;
+  ForEachTriangle(q, px, py, B, [&](const Point3& a, const Point3& b, const Point3& c, const Point3& p) {
     const kernels::SupersonicPanelFrame f = kernels::MakeSupersonicPanelFrame(a, b, c, B);
     psi += kernels::HarmonicSourceGradient(f, a, b, c, p, false, mu, use).psi;
-  };
-  add(a0, b0, b1);
-  add(a0, b1, a1);
+  });
   return psi;
 }
 
@@ -275,6 +273,13 @@ std::vector<double> SectionSlopes(const Planform& p, const LiftingSurfaceMesh& m
   return out;
 }
 
+double Planform::LeadingEdgeTan(double y) const {
+  const auto& s = stations;
+  std::size_t k = 0;
+  while (k + 2 < s.size() && y > s[k + 1].y) ++k;
+  return std::abs(s[k + 1].x_le - s[k].x_le) / (s[k + 1].y - s[k].y);
+}
+
 double Planform::Area() const {
   double s = 0;
   for (std::size_t k = 0; k + 1 < stations.size(); ++k)
@@ -335,7 +340,6 @@ LiftingSurfaceMesh MeshPlanform(const Planform& p, double mach, const LiftingMes
   LiftingSurfaceMesh m;
   m.B = B;
   const double chord_scale = std::max(s.front().x_te - s.front().x_le, s.back().x_te - s.back().x_le);
-  m.chord = chord_scale;
   double first_width = 0, last_width = 0;
   for (std::size_t k = 0; k + 1 < s.size(); ++k) {
     const int n = options.spanwise;

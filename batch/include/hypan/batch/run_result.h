@@ -39,6 +39,8 @@ struct CaseResult {
     std::string name;
     std::complex<double> CN, CA, CY, Cm, Cn, Cl;
     std::optional<std::complex<double>> Ch;
+    // Lifting surfaces: each surface's hinge moment per unit motion (JSON only), by component name.
+    std::vector<std::pair<std::string, std::complex<double>>> component_Ch;
   };
   std::vector<MotionLoads> motions;
   // Generalized aerodynamic forces Q_ij (row i: the mode doing work, column j: the motion whose

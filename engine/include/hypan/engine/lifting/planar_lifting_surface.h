@@ -1,7 +1,8 @@
 #pragma once
 // Thin planar lifting surfaces in linear supersonic flow (issue 20, first step): the lifting
-// pressure of a flat planform at incidence, with the Mach-cone domain of dependence, subsonic or
-// supersonic leading edges and streamwise side edges (docs/lifting-surfaces.md).
+// pressure of a planform at incidence, steady and harmonic, and the thickness pressure of its
+// sections, with the Mach-cone domain of dependence, subsonic or supersonic leading edges and
+// streamwise side edges (docs/lifting-surfaces.md).
 //
 // Method (Evvard's source-sheet form of the antisymmetric problem): in the plane z = 0 the
 // upper-surface potential is the supersonic source integral of the upper-surface normal velocity w,
@@ -10,8 +11,8 @@
 // where the plane carries no pressure jump and no vortex sheet (the "diaphragm" ahead of a
 // subsonic leading edge and beside a side edge) φ = 0, and there w is the unknown. On the surface
 // w = -U a, a the local incidence. With constant w per quad, φ = 0 at each diaphragm quad's
-// centroid gives a square system (lower-triangular in the marching order: a quad depends only on
-// quads upstream of its Mach cone), solved densely.
+// centroid gives a square system (each row holds only the quads reaching into that centroid's
+// upstream Mach cone), solved densely.
 //
 // The lifting pressure ΔCp = Cp_lower - Cp_upper = 4 φ_x / U is taken, per surface quad, from φ
 // at the mid-points of its upstream and downstream edges: its integral over a chordwise strip is
@@ -42,6 +43,8 @@ struct PlanformStation {
 struct Planform {
   std::vector<PlanformStation> stations;
   double Area() const;
+  // |dx_le/dy| of the leading-edge segment at span position y: tan of its sweep.
+  double LeadingEdgeTan(double y) const;
 };
 // One surface: y from 0 (root) to span. Its root chord is a free side edge.
 Planform SingleSurface(const TrapezoidPlanform& t);
@@ -66,7 +69,6 @@ struct LiftingSurfaceMesh {
   std::vector<StripQuad> surface;    // the planform's quads, chordwise runs strip by strip
   std::vector<StripQuad> diaphragm;  // the disturbed plane outside the planform where Δφ = 0
   double B = 0;                      // sqrt(M^2 - 1) the diaphragm was laid out for
-  double chord = 0;                  // the longest end chord: the length scale
 };
 // The diaphragm's system is dense: beyond this many quads (a 460 MB matrix) a layout is refused.
 inline constexpr std::size_t kMaxDiaphragmQuads = 7500;

@@ -1,0 +1,131 @@
+#!/usr/bin/python3
+"""Isolated lifting surfaces against exact linear theory vs Mach number, from `hypan run --json`
+(docs/lifting-surfaces.md).
+
+    python/lifting_surface_validation.py [--hypan build/bin/hypan] [--out docs/validation]
+
+Writes lifting_surfaces.md (tables) and lifting_cn_alpha.png, lifting_pitch_damping.png in --out.
+References, all closed-form linear theory and independent of hypan's code:
+  - delta wing, apex semi-angle eps: CN_alpha = 4/B with supersonic edges (B tan eps > 1), and
+    2 pi tan eps / E(sqrt(1 - B^2 tan^2 eps)) with subsonic ones (Stewart 1946);
+  - rectangle of aspect ratio A, B A >= 1: CN_alpha = (4/B)(1 - 1/(2 B A));
+  - two-dimensional flat plate pitching about mid-chord, k -> 0 (the oscillating airfoil's kernel
+    expanded to first order in k): Cmq + Cmalphadot = -(M^2 - 2)/(3 B^3) per q c/V, whose limit is
+    first-order piston theory's -1/(3M); a finite wing's tips change it.
+"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+os.environ.setdefault("MPLBACKEND", "Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from scipy.special import ellipe  # noqa: E402  (parameter m = k^2)
+
+
+def run(hypan, text):
+    with tempfile.NamedTemporaryFile("w", suffix=".toml", delete=False) as f:
+        f.write(text)
+    try:
+        p = subprocess.run([hypan, "run", f.name, "--json"], capture_output=True, text=True, timeout=600)
+    finally:
+        os.unlink(f.name)
+    if p.returncode != 0:
+        sys.exit(f"hypan run failed: {p.stderr.strip()}")
+    return json.loads(p.stdout)
+
+
+def wing_job(root, tip, span, machs, n, extra="", model="linear"):
+    return (f'[body]\nkind = "none"\n[[surface]]\nroot_chord = {root}\ntip_chord = {tip}\nspan = {span}\n'
+            f'count = 2\nchordwise_panels = {n}\nspanwise_panels = {n}\n[flow]\nmach = {list(machs)}\n'
+            f'{extra}[method]\nmodel = "{model}"\n')
+
+
+def delta_exact(mach, tan_eps):
+    b = math.sqrt(mach * mach - 1)
+    if b * tan_eps >= 1:
+        return 4 / b
+    return 2 * math.pi * tan_eps / ellipe(1 - (b * tan_eps) ** 2)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--hypan", default="build/bin/hypan")
+    ap.add_argument("--out", default="docs/validation")
+    a = ap.parse_args()
+    out = Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    lines = ["# Lifting surfaces against exact linear theory", "",
+             "Written by `python/lifting_surface_validation.py` from `hypan run --json` (model = \"linear\"; the",
+             "hypersonic correction leaves CN_alpha and the damping of a flat plate at alpha = 0 unchanged).",
+             "Every reference is closed-form linear theory, independent of hypan's code (docs/lifting-surfaces.md).", ""]
+
+    # CN_alpha: a delta wing through its sonic-edge Mach number, and rectangles.
+    tan_eps = 0.5  # sonic edges at M = sqrt(1 + 1/tan^2) = 2.236
+    machs = [1.1, 1.3, 1.6, 2.0, 2.2, 2.3, 2.6, 3.0, 4.0, 6.0]
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4))
+    lines += ["## CN_alpha", "", "| body | M | panels a side | hypan | exact | error |", "|---|---|---|---|---|---|"]
+    for n, style in [(8, "o"), (24, "s")]:
+        rows = run(a.hypan, wing_job(1, 0, tan_eps, machs, n))["derivatives"]
+        axes[0].plot([r["mach"] for r in rows], [r["CN_alpha"] for r in rows], style, mfc="none",
+                     label=f"hypan, {n} x {n} a side")
+        for r in rows:
+            e = delta_exact(r["mach"], tan_eps)
+            lines.append(f"| delta, tan eps = {tan_eps} | {r['mach']:g} | {n} | {r['CN_alpha']:.4f} | {e:.4f} | "
+                         f"{100 * (r['CN_alpha'] / e - 1):+.2f} % |")
+    fine = [1.05 + i * 0.01 for i in range(496)]
+    axes[0].plot(fine, [delta_exact(m, tan_eps) for m in fine], "k-", lw=1, label="exact (Stewart; 4/B)")
+    axes[0].axvline(math.sqrt(1 + 1 / tan_eps ** 2), color="0.6", ls=":", lw=0.8)
+    axes[0].set(xlabel="M", ylabel="CN_alpha per rad (planform area)", title="delta wing, tan eps = 0.5")
+    axes[0].legend(fontsize=8)
+    for aspect, color in [(1, "C0"), (2, "C1"), (4, "C2")]:
+        ms = [m for m in [1.2, 1.5, 2.0, 3.0, 4.0, 6.0] if math.sqrt(m * m - 1) * aspect >= 1]
+        rows = run(a.hypan, wing_job(1, 1, aspect / 2, ms, 16))["derivatives"]
+        axes[1].plot([r["mach"] for r in rows], [r["CN_alpha"] for r in rows], "o", mfc="none", color=color,
+                     label=f"hypan, A = {aspect}")
+        exact = lambda m: 4 / math.sqrt(m * m - 1) * (1 - 1 / (2 * math.sqrt(m * m - 1) * aspect))
+        mm = [m for m in fine if math.sqrt(m * m - 1) * aspect >= 1]
+        axes[1].plot(mm, [exact(m) for m in mm], "-", color=color, lw=1)
+        for r in rows:
+            e = exact(r["mach"])
+            lines.append(f"| rectangle, A = {aspect} | {r['mach']:g} | 16 | {r['CN_alpha']:.4f} | {e:.4f} | "
+                         f"{100 * (r['CN_alpha'] / e - 1):+.2f} % |")
+    axes[1].set(xlabel="M", ylabel="CN_alpha per rad", title="rectangles (lines: (4/B)(1 - 1/(2BA)))")
+    axes[1].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "lifting_cn_alpha.png", dpi=110)
+    lines += ["", "![CN_alpha](lifting_cn_alpha.png)", ""]
+
+    # Pitch damping about mid-chord, k -> 0.
+    machs = [1.3, 1.5, 2.0, 3.0, 5.0, 10.0, 20.0]
+    fig, ax = plt.subplots(figsize=(6, 4))
+    lines += ["## Pitch damping about mid-chord (k -> 0, per q c/V)", "",
+              "| A | M | hypan | 2-D exact -(M^2-2)/(3B^3) | piston -1/(3M) |", "|---|---|---|---|---|"]
+    for aspect, color in [(4, "C0"), (16, "C1")]:
+        job = wing_job(1, 1, aspect / 2, machs, 16, extra="k = 0.0\n[reference]\nmoment_center = [0.5, 0, 0]\n"
+                       "[motion]\nrigid = [\"pitch\", \"plunge\"]\n")
+        rows = run(a.hypan, job)["derivatives"]
+        ax.plot([r["mach"] for r in rows], [r["Cmq_plus_Cmalphadot"] for r in rows], "o", mfc="none", color=color,
+                label=f"hypan, A = {aspect}")
+        for r in rows:
+            m, b = r["mach"], math.sqrt(r["mach"] ** 2 - 1)
+            lines.append(f"| {aspect} | {m:g} | {r['Cmq_plus_Cmalphadot']:.5f} | {-(m * m - 2) / (3 * b ** 3):.5f} | "
+                         f"{-1 / (3 * m):.5f} |")
+    mm = [1.2 + i * 0.02 for i in range(941)]
+    ax.plot(mm, [-(m * m - 2) / (3 * (m * m - 1) ** 1.5) for m in mm], "k-", lw=1, label="2-D exact")
+    ax.plot(mm, [-1 / (3 * m) for m in mm], "k--", lw=0.8, label="piston theory")
+    ax.set(xscale="log", xlabel="M", ylabel="Cmq + Cmalphadot", title="flat rectangle pitching about mid-chord")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "lifting_pitch_damping.png", dpi=110)
+    lines += ["", "![pitch damping](lifting_pitch_damping.png)", ""]
+    (out / "lifting_surfaces.md").write_text("\n".join(lines) + "\n")
+    print(f"wrote {out / 'lifting_surfaces.md'}")
+
+
+if __name__ == "__main__":
+    main()
