@@ -150,19 +150,36 @@ double Potential(const LiftingSurfaceMesh& m, const std::vector<double>& a_surfa
   return sum / std::numbers::pi;
 }
 
-// φ/U at the mid-points of every surface quad's upstream (a) and downstream (b) edges.
-void EdgePotentials(const LiftingSurfaceMesh& m, const std::vector<double>& a_surface,
-                    const std::vector<double>& a_diaphragm, std::vector<double>& phi_a, std::vector<double>& phi_b) {
+// Whether quad i's upstream edge is quad i - 1's downstream one (the chordwise run of a strip).
+bool ContinuesRun(const LiftingSurfaceMesh& m, std::size_t i) {
+  if (i == 0) return false;
+  const StripQuad &p = m.surface[i - 1], &q = m.surface[i];
+  return p.y0 == q.y0 && p.y1 == q.y1 && p.xb0 == q.xa0 && p.xb1 == q.xa1;
+}
+
+// f(x, y) at the mid-points of every surface quad's upstream (a) and downstream (b) edges, each
+// point once: a quad that continues its strip's run takes its predecessor's downstream value.
+template <class T, class F>
+void EdgeValues(const LiftingSurfaceMesh& m, const F& f, std::vector<T>& at_a, std::vector<T>& at_b) {
   const std::size_t ns = m.surface.size();
-  phi_a.assign(ns, 0.0);
-  phi_b.assign(ns, 0.0);
+  at_a.assign(ns, T{});
+  at_b.assign(ns, T{});
 #pragma omp parallel for schedule(dynamic, 4)
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(ns); ++i) {
     const StripQuad& q = m.surface[i];
     const double ym = 0.5 * (q.y0 + q.y1);
-    phi_a[i] = Potential(m, a_surface, a_diaphragm, 0.5 * (q.xa0 + q.xa1), ym);
-    phi_b[i] = Potential(m, a_surface, a_diaphragm, 0.5 * (q.xb0 + q.xb1), ym);
+    if (!ContinuesRun(m, i)) at_a[i] = f(0.5 * (q.xa0 + q.xa1), ym);
+    at_b[i] = f(0.5 * (q.xb0 + q.xb1), ym);
   }
+  for (std::size_t i = 1; i < ns; ++i)
+    if (ContinuesRun(m, i)) at_a[i] = at_b[i - 1];
+}
+
+// φ/U at the mid-points of every surface quad's upstream (a) and downstream (b) edges.
+void EdgePotentials(const LiftingSurfaceMesh& m, const std::vector<double>& a_surface,
+                    const std::vector<double>& a_diaphragm, std::vector<double>& phi_a, std::vector<double>& phi_b) {
+  EdgeValues(
+      m, [&](double x, double y) { return Potential(m, a_surface, a_diaphragm, x, y); }, phi_a, phi_b);
 }
 
 // φ_x/U of each surface quad along its mid-line from its edge potentials.
@@ -224,7 +241,8 @@ std::vector<std::complex<double>> SolvePlanarLiftingHarmonic(const LiftingSurfac
     for (std::size_t j = 0; j < nd; ++j) sum += a_d[j] * QuadPsi(m.diaphragm[j], x, y, B, mu, options);
     return sum * std::polar(1.0, -lambda * x) / std::numbers::pi;
   };
-  std::vector<C> out(ns);
+  std::vector<C> phi_a, phi_b, out(ns);
+  EdgeValues(m, potential, phi_a, phi_b);
 #pragma omp parallel for schedule(dynamic, 4)
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(ns); ++i) {
     const StripQuad& q = m.surface[i];
@@ -232,7 +250,7 @@ std::vector<std::complex<double>> SolvePlanarLiftingHarmonic(const LiftingSurfac
     if (!(xb > xa)) continue;
     // φ_x's mean exactly from the ends; φ's mean by two-point Gauss along the mid-line (φ turns by
     // λΔx across the quad; the quad's centre, on its diagonal, is a point the kernel cannot take).
-    const C pa = potential(xa, ym), pb = potential(xb, ym);
+    const C pa = phi_a[i], pb = phi_b[i];
     C mean = 0.5 * (pa + pb);
     if (k != 0) {
       const double xm = 0.5 * (xa + xb), g = 0.5 * (xb - xa) / std::sqrt(3.0);
