@@ -158,20 +158,25 @@ std::vector<MotionSolution> SolveMotions(const SurfacePlane& p, const engine::Li
   return out;
 }
 
-// The motions' complex lifting pressures about a mean state: with model = "unified" each side's
-// share scaled by the exact surface pressure's slope over linear theory's at that side's mean
-// turning angle (engine/lifting/surface_correction.h). Beyond a shock's detachment linear
-// theory's 1, and `detached` is set.
-std::vector<std::complex<double>> MeanStatePressure(const engine::Planform& p, const MotionSolution& m,
-                                                    const MachSolution& ms, const std::vector<double>& incidence,
-                                                    bool corrected, double mach, double gamma,
-                                                    bool* detached = nullptr) {
-  std::vector<std::complex<double>> out = m.dcp;
+// The factor on every motion's lifting pressure about a mean state, per surface quad (the same
+// for all motions): with model = "unified" the mean of the two sides' exact-over-linear slopes at
+// their mean turning angles (engine/lifting/surface_correction.h), else 1. Beyond a shock's
+// detachment linear theory's 1, and `detached` is set.
+std::vector<double> MotionFactors(const engine::Planform& p, const MachSolution& ms,
+                                  const std::vector<double>& incidence, bool corrected, double mach, double gamma,
+                                  bool* detached = nullptr) {
+  std::vector<double> out(ms.unit.size(), 1.0);
   if (!corrected) return out;
   const engine::SideRatios r =
       engine::ExactSurfaceRatios(p, ms.mesh, mach, gamma, incidence, ms.slope, engine::CorrectionKind::kSlope);
   if (detached && r.detached_angle_deg > 0) *detached = true;
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] *= 0.5 * (r.lower[i] + r.upper[i]);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = 0.5 * (r.lower[i] + r.upper[i]);
+  return out;
+}
+
+std::vector<std::complex<double>> Scaled(const MotionSolution& m, const std::vector<double>& factors) {
+  std::vector<std::complex<double>> out = m.dcp;
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] *= factors[i];
   return out;
 }
 
@@ -240,11 +245,11 @@ DerivativeRow SolveRow(const SurfaceRun& run, double mach, double k, MachSolutio
     };
     const auto pitch = named("pitch"), plunge = named("plunge");
     if (pitch != motions.end() && plunge != motions.end()) {
-      const std::vector<double> mean(ms.unit.size(), 0.0);  // α = β = 0, no deflection
+      const std::vector<double> factors =
+          MotionFactors(run.plane.planform, ms, std::vector<double>(ms.unit.size(), 0.0), run.corrected, mach,
+                        job.flow.gamma);  // α = β = 0, δ = 0
       auto loads = [&](const MotionSolution& m) {
-        return IntegrateComplex(run.plane, run.s, ms.mesh,
-                                MeanStatePressure(run.plane.planform, m, ms, mean, run.corrected, mach, job.flow.gamma),
-                                run.ref);
+        return IntegrateComplex(run.plane, run.s, ms.mesh, Scaled(m, factors), run.ref);
       };
       const ComplexLoads lp = loads(*pitch), lz = loads(*plunge);
       const engine::PitchPlungeDerivatives pd = engine::DerivativesFromPitchPlunge(lp.CN, lp.Cm, lz.CN, lz.Cm, k_eval);
@@ -310,9 +315,10 @@ void MotionLoads(const SurfaceRun& run, const MachSolution& ms, const std::vecto
   about_pivot.moment_center = {run.job.motion.pivot.value_or(run.ref.moment_center.x()), 0, 0};
   std::vector<ComplexLoads> at_pivot;
   bool detached = false;
+  const std::vector<double> factors =
+      MotionFactors(run.plane.planform, ms, incidence, run.corrected, mach, run.job.flow.gamma, &detached);
   for (const MotionSolution& m : motions) {
-    const std::vector<std::complex<double>> cp =
-        MeanStatePressure(run.plane.planform, m, ms, incidence, run.corrected, mach, run.job.flow.gamma, &detached);
+    const std::vector<std::complex<double>> cp = Scaled(m, factors);
     const ComplexLoads l = IntegrateComplex(run.plane, run.s, ms.mesh, cp, run.ref);
     r.motions.push_back({m.name, l.CN, l.CA, l.CY, l.Cm, l.Cn, l.Cl, std::nullopt, {}});
     for (int c = 0; c < run.s.count; ++c) r.motions.back().component_Ch.emplace_back(run.plane.names[c], l.hinge[c]);

@@ -37,9 +37,12 @@ TEST(FlatPlate, LinearTheoryIsTheSmallIncidenceLimit) {
 TEST(FlatPlate, SlopeRatioIsTheDerivativeOfTheExactPressure) {
   for (double mach : {2.0, 10.0}) {
     EXPECT_NEAR(WedgeSlopeRatio(mach, 0, 1.4), 1, 1e-6) << mach;
-    const double t = 4 * kDeg, d = 1e-3, beta = std::sqrt(mach * mach - 1);
-    const double fd = (ExactWedgePressure(mach, t + d, 1.4) - ExactWedgePressure(mach, t - d, 1.4)) / (2 * d);
-    EXPECT_NEAR(WedgeSlopeRatio(mach, t, 1.4) / (fd / (2 / beta)), 1, 2e-5) << mach;  // fd: O(d²) truncation
+    const double t = 4 * kDeg, beta = std::sqrt(mach * mach - 1);
+    auto central = [&](double d) {
+      return (ExactWedgePressure(mach, t + d, 1.4) - ExactWedgePressure(mach, t - d, 1.4)) / (2 * d);
+    };
+    const double fd = (4 * central(5e-4) - central(1e-3)) / 3;  // Richardson: O(d⁴), about 1e-12
+    EXPECT_NEAR(WedgeSlopeRatio(mach, t, 1.4) / (fd / (2 / beta)), 1, 1e-7) << mach;
   }
   EXPECT_GT(WedgeSlopeRatio(10, 4 * kDeg, 1.4), WedgeSlopeRatio(10, -4 * kDeg, 1.4));  // compression stiffens
 }
