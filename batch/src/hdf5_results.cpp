@@ -74,6 +74,7 @@ struct DerivativeRowH5 {
   double body[kBodyKeys];
   double k_eval, CNq_plus_CNalphadot, Cmq_plus_Cmalphadot, CN_alphadot, Cm_alphadot, CN_q, Cm_q;
   double mach_equivalent, superinclination_margin, corrected_panels, clamped_panels;
+  double CYr_minus_CYbetadot, Cnr_minus_Cnbetadot, Clr_minus_Clbetadot, CY_p, Cn_p, Cl_p;
   char method[kMethodChars];  // the "auto" [method] options as resolved: "key=value; key=value"
 };
 // /motions: one row per (case, motion), `case` indexing /cases; /gaf: one row per (case, i, j).
@@ -87,6 +88,19 @@ struct GafRowH5 {
   std::int64_t case_index;
   char mode_i[kNameChars], mode_j[kNameChars];
   double re, im;
+};
+// /components: one row per (case, component) of the cases' per-component loads; Ch NaN where the
+// component has no hinge line. /motion_components: one row per (case, motion, component) with a
+// hinge moment per unit motion.
+struct ComponentRowH5 {
+  std::int64_t case_index;
+  char component[kNameChars];
+  double CN, CA, CY, Cm, Cn, Cl, Ch;
+};
+struct MotionComponentRowH5 {
+  std::int64_t case_index;
+  char motion[kNameChars], component[kNameChars];
+  double Ch_re, Ch_im;
 };
 
 std::size_t BodyIndex(const std::string& key) {
@@ -120,6 +134,27 @@ hid_t MotionType(bool with_hinge) {
 #undef HYPAN_F
   return t;
 }
+hid_t ComponentType(bool with_hinge) {
+  const hid_t t = H5Tcreate(H5T_COMPOUND, sizeof(ComponentRowH5));
+  const Id sn(FixedString(kNameChars), H5Tclose, "string type");
+  H5Tinsert(t, "case", HOFFSET(ComponentRowH5, case_index), H5T_NATIVE_INT64);
+  H5Tinsert(t, "component", HOFFSET(ComponentRowH5, component), sn);
+#define HYPAN_F(name) H5Tinsert(t, #name, HOFFSET(ComponentRowH5, name), H5T_NATIVE_DOUBLE)
+  HYPAN_F(CN), HYPAN_F(CA), HYPAN_F(CY), HYPAN_F(Cm), HYPAN_F(Cn), HYPAN_F(Cl);
+  if (with_hinge) HYPAN_F(Ch);
+#undef HYPAN_F
+  return t;
+}
+hid_t MotionComponentType() {
+  const hid_t t = H5Tcreate(H5T_COMPOUND, sizeof(MotionComponentRowH5));
+  const Id sn(FixedString(kNameChars), H5Tclose, "string type");
+  H5Tinsert(t, "case", HOFFSET(MotionComponentRowH5, case_index), H5T_NATIVE_INT64);
+  H5Tinsert(t, "motion", HOFFSET(MotionComponentRowH5, motion), sn);
+  H5Tinsert(t, "component", HOFFSET(MotionComponentRowH5, component), sn);
+  H5Tinsert(t, "Ch_re", HOFFSET(MotionComponentRowH5, Ch_re), H5T_NATIVE_DOUBLE);
+  H5Tinsert(t, "Ch_im", HOFFSET(MotionComponentRowH5, Ch_im), H5T_NATIVE_DOUBLE);
+  return t;
+}
 hid_t GafType() {
   const hid_t t = H5Tcreate(H5T_COMPOUND, sizeof(GafRowH5));
   const Id sn(FixedString(kNameChars), H5Tclose, "string type");
@@ -149,8 +184,12 @@ hid_t CaseType(bool with_hinge, const std::vector<std::string>& body_keys) {
   return t;
 }
 
-hid_t DerivativeType(const std::vector<std::string>& body_keys, bool with_dynamic, bool with_unified,
-                     bool with_choices) {
+// The columns a derivatives table has beyond the static ones.
+struct DerivativeColumns {
+  bool dynamic = false, unified = false, choices = false, yaw = false, roll = false;
+};
+
+hid_t DerivativeType(const std::vector<std::string>& body_keys, const DerivativeColumns& with) {
   const hid_t t = H5Tcreate(H5T_COMPOUND, sizeof(DerivativeRowH5));
   const Id s8(FixedString(8), H5Tclose, "string type"), sm(FixedString(kMessageChars), H5Tclose, "string type");
 #define HYPAN_F(name) H5Tinsert(t, #name, HOFFSET(DerivativeRowH5, name), H5T_NATIVE_DOUBLE)
@@ -159,15 +198,17 @@ hid_t DerivativeType(const std::vector<std::string>& body_keys, bool with_dynami
   H5Tinsert(t, "message", HOFFSET(DerivativeRowH5, message), sm);
   HYPAN_F(CN_alpha), HYPAN_F(Cm_alpha), HYPAN_F(xcp);
   InsertBodyColumns<DerivativeRowH5>(t, body_keys);
-  if (with_dynamic) {
+  if (with.dynamic) {
     HYPAN_F(k_eval), HYPAN_F(CNq_plus_CNalphadot), HYPAN_F(Cmq_plus_Cmalphadot), HYPAN_F(CN_alphadot);
     HYPAN_F(Cm_alphadot), HYPAN_F(CN_q), HYPAN_F(Cm_q);
   }
-  if (with_unified) {
+  if (with.yaw) HYPAN_F(CYr_minus_CYbetadot), HYPAN_F(Cnr_minus_Cnbetadot), HYPAN_F(Clr_minus_Clbetadot);
+  if (with.roll) HYPAN_F(CY_p), HYPAN_F(Cn_p), HYPAN_F(Cl_p);
+  if (with.unified) {
     HYPAN_F(mach_equivalent), HYPAN_F(superinclination_margin), HYPAN_F(corrected_panels);
     HYPAN_F(clamped_panels);
   }
-  if (with_choices) {
+  if (with.choices) {
     const Id sc(FixedString(kMethodChars), H5Tclose, "string type");
     H5Tinsert(t, "method", HOFFSET(DerivativeRowH5, method), sc);
   }
@@ -258,6 +299,10 @@ DerivativeRowH5 ToRow(const DerivativeRow& d) {
     r.k_eval = y.k_eval, r.CNq_plus_CNalphadot = y.CNq_plus_CNalphadot, r.Cmq_plus_Cmalphadot = y.Cmq_plus_Cmalphadot;
     r.CN_alphadot = y.CN_alphadot, r.Cm_alphadot = y.Cm_alphadot, r.CN_q = y.CN_q, r.Cm_q = y.Cm_q;
   }
+  if (d.yaw_damping)
+    r.CYr_minus_CYbetadot = d.yaw_damping->CY, r.Cnr_minus_Cnbetadot = d.yaw_damping->Cn,
+    r.Clr_minus_Clbetadot = d.yaw_damping->Cl;
+  if (d.roll_damping) r.CY_p = d.roll_damping->CY, r.Cn_p = d.roll_damping->Cn, r.Cl_p = d.roll_damping->Cl;
   if (d.unified) {
     const auto& u = *d.unified;
     r.mach_equivalent = u.mach_equivalent, r.superinclination_margin = u.superinclination_margin;
@@ -268,18 +313,21 @@ DerivativeRowH5 ToRow(const DerivativeRow& d) {
   Put(r.method, method);
   return r;
 }
-DerivativeRow FromRow(const DerivativeRowH5& r, const std::vector<std::string>& body_keys, bool dynamic,
-                      bool unified) {
+DerivativeRow FromRow(const DerivativeRowH5& r, const std::vector<std::string>& body_keys,
+                      const DerivativeColumns& with) {
   DerivativeRow d;
   d.mach = r.mach, d.k = r.k;
   d.status = Get(r.status);
   d.message = Get(r.message);
   d.CN_alpha = r.CN_alpha, d.Cm_alpha = r.Cm_alpha, d.xcp = r.xcp;
   d.body = GetBody(r, body_keys);
-  if (dynamic)
+  if (with.yaw)
+    d.yaw_damping = DerivativeRow::Damping{r.CYr_minus_CYbetadot, r.Cnr_minus_Cnbetadot, r.Clr_minus_Clbetadot};
+  if (with.roll) d.roll_damping = DerivativeRow::Damping{r.CY_p, r.Cn_p, r.Cl_p};
+  if (with.dynamic)
     d.dynamic = DerivativeRow::Dynamic{r.k_eval,      r.CNq_plus_CNalphadot, r.Cmq_plus_Cmalphadot, r.CN_alphadot,
                                        r.Cm_alphadot, r.CN_q,                r.Cm_q};
-  if (unified)
+  if (with.unified)
     d.unified = DerivativeRow::Unified{r.mach_equivalent, r.superinclination_margin, r.corrected_panels,
                                        r.clamped_panels};
   std::istringstream method(Get(r.method));  // "key=value; key=value" (the reasons are not stored)
@@ -389,9 +437,26 @@ void WriteGroupTables(hid_t where, const GroupResult& g, bool has_hinge) {
   std::vector<CaseRow> cases;
   std::vector<MotionRowH5> motions;
   std::vector<GafRowH5> gaf;
+  std::vector<ComponentRowH5> components;
+  std::vector<MotionComponentRowH5> motion_components;
+  bool component_hinge = false;
   for (const auto& c : g.cases) {
     const auto index = static_cast<std::int64_t>(cases.size());
     cases.push_back(ToRow(c));
+    for (const auto& k : c.components) {
+      ComponentRowH5 r{
+          index, {}, k.CN, k.CA, k.CY, k.Cm, k.Cn, k.Cl, k.Ch.value_or(std::numeric_limits<double>::quiet_NaN())};
+      Put(r.component, k.name);
+      components.push_back(r);
+      component_hinge = component_hinge || k.Ch.has_value();
+    }
+    for (const auto& m : c.motions)
+      for (const auto& [name, ch] : m.component_Ch) {
+        MotionComponentRowH5 r{index, {}, {}, ch.real(), ch.imag()};
+        Put(r.motion, m.name);
+        Put(r.component, name);
+        motion_components.push_back(r);
+      }
     for (const auto& m : c.motions) {
       MotionRowH5 r{};
       r.case_index = index;
@@ -413,22 +478,64 @@ void WriteGroupTables(hid_t where, const GroupResult& g, bool has_hinge) {
       }
   }
   std::vector<DerivativeRowH5> derivs;
-  bool dynamic = false, unified = false, choices = false;
+  DerivativeColumns with;
   for (const auto& d : g.derivatives) {
     derivs.push_back(ToRow(d));
-    dynamic = dynamic || d.dynamic.has_value();
-    unified = unified || d.unified.has_value();
-    choices = choices || !d.choices.empty();
+    with.dynamic = with.dynamic || d.dynamic.has_value();
+    with.unified = with.unified || d.unified.has_value();
+    with.choices = with.choices || !d.choices.empty();
+    with.yaw = with.yaw || d.yaw_damping.has_value();
+    with.roll = with.roll || d.roll_damping.has_value();
   }
   const std::vector<std::string> keys = BodyKeysOf(g);
   const Id ct(CaseType(has_hinge, keys), H5Tclose, "case type"),
-      dt(DerivativeType(keys, dynamic, unified, choices), H5Tclose, "derivative type");
+      dt(DerivativeType(keys, with), H5Tclose, "derivative type");
   WriteTable(where, "cases", ct, cases.data(), cases.size());
   WriteTable(where, "derivatives", dt, derivs.data(), derivs.size());
   if (!motions.empty()) {
     const Id mt(MotionType(has_hinge), H5Tclose, "motion type"), gt(GafType(), H5Tclose, "gaf type");
     WriteTable(where, "motions", mt, motions.data(), motions.size());
     WriteTable(where, "gaf", gt, gaf.data(), gaf.size());
+  }
+  if (!components.empty()) {
+    const Id kt(ComponentType(component_hinge), H5Tclose, "component type");
+    WriteTable(where, "components", kt, components.data(), components.size());
+  }
+  if (!motion_components.empty()) {
+    const Id mt(MotionComponentType(), H5Tclose, "motion component type");
+    WriteTable(where, "motion_components", mt, motion_components.data(), motion_components.size());
+  }
+}
+
+// Reads /components and /motion_components back into the cases (and their motions) they index.
+void ReadComponents(hid_t file, std::vector<CaseResult>& cases) {
+  auto at = [&](std::int64_t i) -> CaseResult& {
+    if (i < 0 || static_cast<std::size_t>(i) >= cases.size())
+      throw std::runtime_error("HDF5: component row of no case");
+    return cases[static_cast<std::size_t>(i)];
+  };
+  if (H5Lexists(file, "components", H5P_DEFAULT) > 0) {
+    bool hinge = false;
+    {
+      const Id set(H5Dopen2(file, "components", H5P_DEFAULT), H5Dclose, "open components");
+      hinge = HasMember(set, "Ch");
+    }
+    const Id kt(ComponentType(true), H5Tclose, "component type");
+    for (const auto& r : ReadTable<ComponentRowH5>(file, "components", kt)) {
+      CaseResult::ComponentLoads k{Get(r.component), r.CN, r.CA, r.CY, r.Cm, r.Cn, r.Cl, std::nullopt};
+      if (hinge && !std::isnan(r.Ch)) k.Ch = r.Ch;
+      at(r.case_index).components.push_back(k);
+    }
+  }
+  if (H5Lexists(file, "motion_components", H5P_DEFAULT) > 0) {
+    const Id mt(MotionComponentType(), H5Tclose, "motion component type");
+    for (const auto& r : ReadTable<MotionComponentRowH5>(file, "motion_components", mt)) {
+      CaseResult& c = at(r.case_index);
+      const std::string motion = Get(r.motion);
+      const auto m = std::find_if(c.motions.begin(), c.motions.end(), [&](const auto& x) { return x.name == motion; });
+      if (m == c.motions.end()) throw std::runtime_error("HDF5: component hinge moment of unknown motion " + motion);
+      m->component_Ch.emplace_back(Get(r.component), std::complex<double>(r.Ch_re, r.Ch_im));
+    }
   }
 }
 
@@ -476,18 +583,21 @@ void ReadResultTables(hid_t file, const std::string& what, std::vector<CaseResul
     split = HasMember(set, "CA_friction");
     keys = PresentBodyKeys(set);
   }
-  bool dynamic = false, unified = false;
+  DerivativeColumns with;
   {
     const Id set(H5Dopen2(file, "derivatives", H5P_DEFAULT), H5Dclose, what + ": no /derivatives table");
-    dynamic = HasMember(set, "CN_q");
-    unified = HasMember(set, "mach_equivalent");
+    with.dynamic = HasMember(set, "CN_q");
+    with.unified = HasMember(set, "mach_equivalent");
+    with.yaw = HasMember(set, "Cnr_minus_Cnbetadot");
+    with.roll = HasMember(set, "Cl_p");
   }
   const Id ct(CaseType(true, SweptParameterKeys()), H5Tclose, "case type"),
-      dt(DerivativeType(SweptParameterKeys(), true, true, true), H5Tclose, "derivative type");
+      dt(DerivativeType(SweptParameterKeys(), {true, true, true, true, true}), H5Tclose, "derivative type");
   for (const auto& r : ReadTable<CaseRow>(file, "cases", ct)) cases.push_back(FromRow(r, hinge, split, keys));
   for (const auto& r : ReadTable<DerivativeRowH5>(file, "derivatives", dt))
-    derivatives.push_back(FromRow(r, keys, dynamic, unified));
+    derivatives.push_back(FromRow(r, keys, with));
   ReadMotions(file, cases);
+  ReadComponents(file, cases);
 }
 
 // Complex values as the compound {r, i} (h5py reads it as complex128).

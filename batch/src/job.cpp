@@ -597,17 +597,10 @@ void ParseSurfaces(const Reader& r, const toml::table& root, JobPurpose purpose,
     job.surfaces.push_back(s);
   }
   if (purpose != JobPurpose::kRun) return;
-  if (job.body.kind == "none" && job.Unsteady()) {  // rigid pitch and plunge only
-    for (const std::string& m : job.motion.rigid)
-      if (m != "pitch" && m != "plunge")
-        r.Fail(root["motion"]["rigid"].node()->source(),
-               fmt::format("rigid motion '{}' of isolated lifting surfaces is not built yet: \"pitch\" and "
-                           "\"plunge\"",
-                           m));
-    if (!job.motion.modes.empty())
-      r.Fail(root["motion"]["modes"].node()->source(),
-             "mode files on isolated lifting surfaces are not built yet: rigid pitch and plunge");
-  }
+  if (job.body.kind == "none" && job.Unsteady() && !job.motion.modes.empty())  // rigid motions only
+    r.Fail(root["motion"]["modes"].node()->source(),
+           "mode files on isolated lifting surfaces are not built yet: rigid motions (pitch, plunge, yaw, side, "
+           "roll)");
   if (job.body.kind == "none" && (job.flow.flight.Viscous() || !job.flow.case_flight_key.empty())) {
     const toml::node* where = root["flow"]["reynolds_number"].node();
     if (!where) where = root["flow"]["altitude_m"].node();
@@ -865,13 +858,13 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
     if (const auto* n = motion->get("pivot")) job.motion.pivot = r.Number(*n, "pivot");
     if (const auto* n = motion->get("rigid")) {
       const toml::array* arr = n->as_array();
-      if (!arr) r.Fail(n->source(), "'rigid' must be a list of \"pitch\", \"plunge\", \"yaw\", \"side\"");
+      if (!arr) r.Fail(n->source(), "'rigid' must be a list of \"pitch\", \"plunge\", \"yaw\", \"side\", \"roll\"");
       job.motion.rigid.clear();
       for (const auto& e : *arr) {
         const auto v = e.value<std::string>();
-        static const std::vector<std::string> known{"pitch", "plunge", "yaw", "side"};
+        static const std::vector<std::string> known{"pitch", "plunge", "yaw", "side", "roll"};
         if (!v || std::find(known.begin(), known.end(), *v) == known.end())
-          r.Fail(e.source(), "rigid motions are \"pitch\", \"plunge\", \"yaw\" and \"side\"");
+          r.Fail(e.source(), "rigid motions are \"pitch\", \"plunge\", \"yaw\", \"side\" and \"roll\"");
         if (std::find(job.motion.rigid.begin(), job.motion.rigid.end(), *v) != job.motion.rigid.end())
           r.Fail(e.source(), fmt::format("motion '{}' listed twice", *v));
         job.motion.rigid.push_back(*v);

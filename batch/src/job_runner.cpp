@@ -93,6 +93,12 @@ void CheckDerivatives(DerivativeRow& d) {
     bad.Check("CN_q", y.CN_q);
     bad.Check("Cm_q", y.Cm_q);
   }
+  for (const auto& [name, damping] : {std::pair{"yaw", &d.yaw_damping}, std::pair{"roll", &d.roll_damping}})
+    if (*damping) {
+      bad.Check(fmt::format("{} damping CY", name), (*damping)->CY);
+      bad.Check(fmt::format("{} damping Cn", name), (*damping)->Cn);
+      bad.Check(fmt::format("{} damping Cl", name), (*damping)->Cl);
+    }
   bad.FailIfAny(d);
 }
 
@@ -102,6 +108,8 @@ void BlankDerivatives(DerivativeRow& d) {
     auto& y = *d.dynamic;
     y.CNq_plus_CNalphadot = y.Cmq_plus_Cmalphadot = y.CN_alphadot = y.Cm_alphadot = y.CN_q = y.Cm_q = kNaN;
   }
+  if (d.yaw_damping) *d.yaw_damping = {kNaN, kNaN, kNaN};
+  if (d.roll_damping) *d.roll_damping = {kNaN, kNaN, kNaN};
 }
 
 }  // namespace

@@ -47,6 +47,7 @@ std::vector<engine::MotionField> JobMotions(const Job& job, const engine::Surfac
     if (r == "plunge") out.push_back(engine::PlungeMotion(panels, ref.length));
     if (r == "yaw") out.push_back(engine::YawMotion(panels, pivot, ref.length));
     if (r == "side") out.push_back(engine::SideMotion(panels, ref.length));
+    if (r == "roll") out.push_back(engine::RollMotion(panels, ref.length));
   }
   for (const ModeSpec& m : job.motion.modes)
     out.push_back(engine::VertexMotion(mesh, panels, m.name, engine::ReadModeFile(m.file, mesh.vertices.size()),
@@ -282,6 +283,12 @@ std::optional<engine::HarmonicPoint> StartHarmonic(PanelRun& run, const engine::
                                  rf * pd->CN_alphadot, rf * pd->Cm_alphadot,         rf * pd->CN_q,
                                  rf * pd->Cm_q};
     }
+    const double rf = run.job.motion.rate_factor;
+    auto damping = [&](const engine::RateDamping& r) {
+      return DerivativeRow::Damping{rf * r.CY, rf * r.Cn, rf * r.Cl};
+    };
+    if (h.yaw_damping()) d.yaw_damping = damping(*h.yaw_damping());
+    if (h.roll_damping()) d.roll_damping = damping(*h.roll_damping());
     if (const engine::UnsteadyLinearModel* um = h.model()) {
       if (!h.warning().empty()) d.message += fmt::format("{}{}", d.message.empty() ? "" : "; ", h.warning());
       const auto& us = um->statistics();

@@ -166,6 +166,16 @@ nlohmann::json RunResultJson(const RunResult& r) {
       row["CN_q"] = y.CN_q;
       row["Cm_q"] = y.Cm_q;
     }
+    if (d.yaw_damping) {
+      row["CYr_minus_CYbetadot"] = d.yaw_damping->CY;
+      row["Cnr_minus_Cnbetadot"] = d.yaw_damping->Cn;
+      row["Clr_minus_Clbetadot"] = d.yaw_damping->Cl;
+    }
+    if (d.roll_damping) {
+      row["CY_p"] = d.roll_damping->CY;
+      row["Cn_p"] = d.roll_damping->Cn;
+      row["Cl_p"] = d.roll_damping->Cl;
+    }
     if (d.unified) {
       const auto& u = *d.unified;
       row["mach_equivalent"] = u.mach_equivalent;
@@ -231,13 +241,23 @@ std::string RunResultTable(const Job& job, const RunResult& r) {
   }
   const bool motions = std::any_of(r.cases.begin(), r.cases.end(), [](const CaseResult& c) { return !c.motions.empty(); });
   if (motions) {
+    // The lateral loads too when a motion is lateral (yaw, side, roll).
+    const bool lateral = std::any_of(r.cases.begin(), r.cases.end(), [](const CaseResult& c) {
+      return std::any_of(c.motions.begin(), c.motions.end(),
+                         [](const auto& m) { return m.name == "yaw" || m.name == "side" || m.name == "roll"; });
+    });
+    auto complex_column = [](std::complex<double> v) {
+      return fmt::format(" {:>10.5f} {:>+10.5f}i", v.real(), v.imag());
+    };
     out += "\nharmonic loads per unit motion (in-phase + i out-of-phase), about the moment centre\n";
-    out += fmt::format("{:>7} {:>7} {:>6} {:>8} {:>22} {:>22}\n", "mach", "alpha", "k", "motion", "CN", "Cm");
+    out += fmt::format("{:>7} {:>7} {:>6} {:>8} {:>22} {:>22}{}\n", "mach", "alpha", "k", "motion", "CN", "Cm",
+                       lateral ? fmt::format(" {:>22} {:>22} {:>22}", "CY", "Cn", "Cl") : "");
     for (const auto& c : r.cases) {
       if (c.status != "ok") continue;  // a failed case has no loads (its row above gives the reason)
       for (const auto& m : c.motions)
-        out += fmt::format("{:>7.3f} {:>7.2f} {:>6.3f} {:>8} {:>10.5f} {:>+10.5f}i {:>10.5f} {:>+10.5f}i\n", c.mach,
-                           c.alpha_deg, c.k, m.name, m.CN.real(), m.CN.imag(), m.Cm.real(), m.Cm.imag());
+        out += fmt::format("{:>7.3f} {:>7.2f} {:>6.3f} {:>8}{}{}{}\n", c.mach, c.alpha_deg, c.k, m.name,
+                           complex_column(m.CN), complex_column(m.Cm),
+                           lateral ? complex_column(m.CY) + complex_column(m.Cn) + complex_column(m.Cl) : "");
     }
   }
   out += "\nderivatives (per radian, about the moment centre)\n";
@@ -270,6 +290,27 @@ std::string RunResultTable(const Job& job, const RunResult& r) {
   }
   if (dynamic)
     out += "  rates per q L_ref/V unless the job sets rate_normalization = \"qL/2V\"; k = 0 rows: the k -> 0 limit\n";
+  const bool yaw = std::any_of(r.derivatives.begin(), r.derivatives.end(),
+                               [](const DerivativeRow&d) { return d.yaw_damping.has_value(); }),
+             roll = std::any_of(r.derivatives.begin(), r.derivatives.end(),
+                                [](const DerivativeRow&d) { return d.roll_damping.has_value(); });
+  if (yaw || roll) {
+    out += "\nlateral damping (per radian, about the moment centre, at alpha = beta = 0)\n";
+    out += fmt::format("{:>7} {:>6}{}{}\n", "mach", "k",
+                       yaw ? fmt::format(" {:>10} {:>10} {:>10}", "CYr-CYbd", "Cnr-Cnbd", "Clr-Clbd") : "",
+                       roll ? fmt::format(" {:>10} {:>10} {:>10}", "CY_p", "Cn_p", "Cl_p") : "");
+    auto three = [](const std::optional<DerivativeRow::Damping>& v) {
+      return v ? fmt::format(" {:>10.5f} {:>10.5f} {:>10.5f}", v->CY, v->Cn, v->Cl) : fmt::format("{:>33}", "");
+    };
+    for (const auto& d : r.derivatives) {
+      if (d.status != "ok") continue;  // the row above gives the reason
+      out += fmt::format("{:>7.3f} {:>6.3f}{}{}\n", d.mach, d.k, yaw ? three(d.yaw_damping) : "",
+                         roll ? three(d.roll_damping) : "");
+    }
+    out +=
+        "  yaw: C_r - C_betadot (beta = -psi); roll: C_p (right-wing-down); rates per r L_ref/V, p L_ref/V unless "
+        "rate_normalization = \"qL/2V\"\n";
+  }
   return out;
 }
 

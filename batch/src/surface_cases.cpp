@@ -135,9 +135,22 @@ MachSolution SolveMach(const SurfacePlane& p, const SurfaceSpec& s, double mach)
 }
 
 // The rigid motions of a harmonic group at reduced frequency k (on L_ref), each one's linear
-// lifting pressure per unit coordinate (docs/unsteady-linear.md's fields): pitch θ about
-// (pivot, 0, 0), h = θ ŷ × (X − X_p), whose normal displacement on the plane is −(x − x_p) n_z θ;
-// plunge ζ = Z/L_ref, h = ζ L_ref ẑ. The incidence is a = −(ik/L_ref + ∂/∂x)(h·n).
+// lifting pressure per unit coordinate. A rigid field h = t + ω × (X − X_p) (docs/unsteady-linear.md:
+// pitch ω = ŷ, plunge t = L_ref ẑ, yaw ω = −ẑ, side t = L_ref ŷ, roll ω = −x̂; X_p = (pivot, 0, 0))
+// displaces the plane normally by h·n, and its incidence is a = −(ik/L_ref + ∂/∂x)(h·n) with
+// ∂(h·n)/∂x = (ω × x̂)·n.
+struct RigidField {
+  Eigen::Vector3d t, omega;
+};
+RigidField RigidFieldOf(const std::string& name, double ref_length) {
+  if (name == "pitch") return {Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY()};
+  if (name == "plunge") return {ref_length * Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Zero()};
+  if (name == "yaw") return {Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitZ()};
+  if (name == "side") return {ref_length * Eigen::Vector3d::UnitY(), Eigen::Vector3d::Zero()};
+  if (name == "roll") return {Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitX()};
+  throw engine::InputError("motion", fmt::format("unknown rigid motion '{}'", name));
+}
+
 struct MotionSolution {
   std::string name;
   std::vector<std::complex<double>> dcp;
@@ -145,14 +158,19 @@ struct MotionSolution {
 
 std::vector<MotionSolution> SolveMotions(const SurfacePlane& p, const engine::LiftingSurfaceMesh& mesh, const Job& job,
                                          const engine::LoadReference& ref, double k) {
-  const double kl = k / ref.length, pivot = job.motion.pivot.value_or(ref.moment_center.x()), nz = p.normal.z();
+  const double kl = k / ref.length;
+  const Eigen::Vector3d pivot{job.motion.pivot.value_or(ref.moment_center.x()), 0, 0};
   const kernels::HarmonicKernelOptions options{job.method.harmonic_tolerance, job.method.harmonic_max_level};
   std::vector<MotionSolution> out;
   for (const std::string& name : job.motion.rigid) {
+    const RigidField f = RigidFieldOf(name, ref.length);
+    const double slope = f.omega.cross(Eigen::Vector3d::UnitX()).dot(p.normal);
     std::vector<std::complex<double>> a(mesh.surface.size());
-    for (std::size_t i = 0; i < a.size(); ++i)
-      a[i] = name == "pitch" ? std::complex<double>(nz, nz * kl * (mesh.surface[i].CentroidX() - pivot))
-                             : std::complex<double>(0, -k * nz);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const engine::StripQuad& q = mesh.surface[i];
+      const Eigen::Vector3d x = Eigen::Vector3d(q.CentroidX(), 0, 0) + q.CentroidY() * p.span_dir;
+      a[i] = std::complex<double>(-slope, -kl * (f.t + f.omega.cross(x - pivot)).dot(p.normal));
+    }
     out.push_back({name, engine::SolvePlanarLiftingHarmonic(mesh, kl, a, options)});
   }
   return out;
@@ -194,6 +212,17 @@ ComplexLoads IntegrateComplex(const SurfacePlane& p, const SurfaceSpec& s, const
   ComplexLoads out{{a.CN, b.CN}, {a.CA, b.CA}, {a.CY, b.CY}, {a.Cm, b.Cm}, {a.Cn, b.Cn}, {a.Cl, b.Cl}, {}};
   for (std::size_t c = 0; c < lr.hinge.size(); ++c) out.hinge.emplace_back(lr.hinge[c], li.hinge[c]);
   return out;
+}
+
+// A rigid field's generalized force Q_ij = ∫ ΔCp_j (h_i·n) dS / (q S_ref L_ref), from the loads
+// about the pivot: the moment for rotations (pitch: Cm; yaw: Cn; roll: Cl, in their senses), the
+// force for translations (plunge: CN; side: CY).
+std::complex<double> GeneralizedForce(const std::string& name, const ComplexLoads& l) {
+  if (name == "pitch") return l.Cm;
+  if (name == "yaw") return l.Cn;
+  if (name == "roll") return l.Cl;
+  if (name == "side") return l.CY;
+  return l.CN;  // plunge
 }
 
 // What every Mach number and case of the job shares.
@@ -243,17 +272,17 @@ DerivativeRow SolveRow(const SurfaceRun& run, double mach, double k, MachSolutio
     auto named = [&](const char* name) {
       return std::find_if(motions.begin(), motions.end(), [&](const MotionSolution& m) { return m.name == name; });
     };
-    const auto pitch = named("pitch"), plunge = named("plunge");
+    const auto pitch = named("pitch"), plunge = named("plunge"), yaw = named("yaw"), roll = named("roll");
+    const std::vector<double> factors =
+        MotionFactors(run.plane.planform, ms, std::vector<double>(ms.unit.size(), 0.0), run.corrected, mach,
+                      job.flow.gamma);  // α = β = 0, δ = 0
+    auto loads = [&](const MotionSolution& m) {
+      return IntegrateComplex(run.plane, run.s, ms.mesh, Scaled(m, factors), run.ref);
+    };
+    const double rf = job.motion.rate_factor;
     if (pitch != motions.end() && plunge != motions.end()) {
-      const std::vector<double> factors =
-          MotionFactors(run.plane.planform, ms, std::vector<double>(ms.unit.size(), 0.0), run.corrected, mach,
-                        job.flow.gamma);  // α = β = 0, δ = 0
-      auto loads = [&](const MotionSolution& m) {
-        return IntegrateComplex(run.plane, run.s, ms.mesh, Scaled(m, factors), run.ref);
-      };
       const ComplexLoads lp = loads(*pitch), lz = loads(*plunge);
       const engine::PitchPlungeDerivatives pd = engine::DerivativesFromPitchPlunge(lp.CN, lp.Cm, lz.CN, lz.Cm, k_eval);
-      const double rf = job.motion.rate_factor;
       d.dynamic = DerivativeRow::Dynamic{k_eval,
                                          rf * pd.CNq_plus_CNalphadot,
                                          rf * pd.Cmq_plus_Cmalphadot,
@@ -262,6 +291,13 @@ DerivativeRow SolveRow(const SurfaceRun& run, double mach, double k, MachSolutio
                                          rf * pd.CN_q,
                                          rf * pd.Cm_q};
     }
+    auto damping = [&](const MotionSolution& m) {
+      const ComplexLoads l = loads(m);
+      const engine::RateDamping r = engine::RateDampingOf(l.CY, l.Cn, l.Cl, k_eval);
+      return DerivativeRow::Damping{rf * r.CY, rf * r.Cn, rf * r.Cl};
+    };
+    if (yaw != motions.end()) d.yaw_damping = damping(*yaw);
+    if (roll != motions.end()) d.roll_damping = damping(*roll);
     if (k == 0) motions.clear();  // the k -> 0 derivatives only, as for bodies
   } catch (const engine::Error& e) {
     d.status = "failed";
@@ -331,7 +367,7 @@ void MotionLoads(const SurfaceRun& run, const MachSolution& ms, const std::vecto
         mach);
   for (const MotionSolution& mi : motions) {
     r.gaf.emplace_back();
-    for (const ComplexLoads& lj : at_pivot) r.gaf.back().push_back(mi.name == "pitch" ? lj.Cm : lj.CN);
+    for (const ComplexLoads& lj : at_pivot) r.gaf.back().push_back(GeneralizedForce(mi.name, lj));
   }
 }
 

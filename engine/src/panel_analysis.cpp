@@ -388,29 +388,35 @@ HarmonicPoint MachPoint::Harmonic(double k) const {
   h.k_ = k;
   if (an.spec().flight) h.viscous_ = HarmonicPoint::Viscous{Flight(), mach_, edge_total_pressure_};
   if (k > 0) h.model_ = HarmonicModel(k);
-  const int pitch = an.MotionIndex("pitch"), plunge = an.MotionIndex("plunge");
-  if (pitch >= 0 && plunge >= 0) {
+  const int pitch = an.MotionIndex("pitch"), plunge = an.MotionIndex("plunge"), yaw = an.MotionIndex("yaw"),
+            roll = an.MotionIndex("roll");
+  if ((pitch >= 0 && plunge >= 0) || yaw >= 0 || roll >= 0) {
     std::unique_ptr<UnsteadyLinearModel> quasi;
     const UnsteadyLinearModel& dm = k > 0 ? *h.model_ : *(quasi = HarmonicModel(kQuasiSteadyK));
     h.k_eval_ = dm.k();
-    const auto& inc = an.included_components();
-    const std::vector<std::complex<double>> cp_pitch = dm.Pressure(f0_, pitch).cp,
-                                            cp_plunge = dm.Pressure(f0_, plunge).cp;
-    ComplexBodyLoads lp = IntegrateComplexLoads(an.body(), cp_pitch, an.reference(), inc);
-    ComplexBodyLoads lz = IntegrateComplexLoads(an.body(), cp_plunge, an.reference(), inc);
-    if (h.viscous_) {
-      const auto& motions = an.motions();
-      AddTractionLoads(lp,
-                       MotionTraction(an, Flight(), mach_, edge_total_pressure_, f0_, cp_pitch,
-                                      motions[static_cast<std::size_t>(pitch)], h.k_eval_),
-                       an);
-      AddTractionLoads(lz,
-                       MotionTraction(an, Flight(), mach_, edge_total_pressure_, f0_, cp_plunge,
-                                      motions[static_cast<std::size_t>(plunge)], h.k_eval_),
-                       an);
+    // A motion's loads about the zero-incidence flow, with its quasi-steady friction.
+    auto loads_of = [&](int m) {
+      const std::vector<std::complex<double>> cp = dm.Pressure(f0_, m).cp;
+      ComplexBodyLoads l = IntegrateComplexLoads(an.body(), cp, an.reference(), an.included_components());
+      if (h.viscous_)
+        AddTractionLoads(l,
+                         MotionTraction(an, Flight(), mach_, edge_total_pressure_, f0_, cp,
+                                        an.motions()[static_cast<std::size_t>(m)], h.k_eval_),
+                         an);
+      return l;
+    };
+    if (pitch >= 0 && plunge >= 0) {
+      const ComplexBodyLoads lp = loads_of(pitch), lz = loads_of(plunge);
+      h.dynamic_ = DerivativesFromPitchPlunge(ComplexOf(lp, &BodyLoads::CN), ComplexOf(lp, &BodyLoads::Cm),
+                                              ComplexOf(lz, &BodyLoads::CN), ComplexOf(lz, &BodyLoads::Cm), h.k_eval_);
     }
-    h.dynamic_ = DerivativesFromPitchPlunge(ComplexOf(lp, &BodyLoads::CN), ComplexOf(lp, &BodyLoads::Cm),
-                                            ComplexOf(lz, &BodyLoads::CN), ComplexOf(lz, &BodyLoads::Cm), h.k_eval_);
+    auto damping = [&](int m) {
+      const ComplexBodyLoads l = loads_of(m);
+      return RateDampingOf(ComplexOf(l, &BodyLoads::CY), ComplexOf(l, &BodyLoads::Cn), ComplexOf(l, &BodyLoads::Cl),
+                           h.k_eval_);
+    };
+    if (yaw >= 0) h.yaw_damping_ = damping(yaw);
+    if (roll >= 0) h.roll_damping_ = damping(roll);
   }
   if (h.model_ && h.model_->statistics().max_phase_per_panel > kMaxPhasePerPanel)
     h.warning_ = fmt::format(

@@ -1417,6 +1417,109 @@ class Cli(unittest.TestCase):
         self.assertAlmostEqual(fin["CN"], 0, places=12)
         self.assertAlmostEqual(fin["CY"], -pitched["CN"], places=10)
 
+    def test_surface_components_and_their_motion_hinge_moments_are_in_the_hdf5_file(self):
+        # /components and /motion_components hold what the JSON's components hold, also when the
+        # file is merged from another slice's parts (read back from HDF5).
+        import h5py
+        name = self.write_job(self.WING.format(span=1, count=2, extra="", mach="[2, 3]", alpha="[0, 2]",
+                                               method="k = 0.2\n"))
+        p = run("run", name, "--json")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        cases = json.loads(p.stdout)["cases"]
+        with tempfile.TemporaryDirectory() as d:
+            one, two = Path(d) / "one.h5", Path(d) / "two.h5"
+            self.assertEqual(run("run", name, "--out", str(one), "--quiet").returncode, 0)
+            for i in ("0/2", "1/2"):
+                self.assertEqual(run("run", name, "--out", str(two), "--shard", i, "--quiet").returncode, 0)
+            for path in (one, two):
+                with h5py.File(path) as f:
+                    comps, motions = f["components"][...], f["motion_components"][...]
+                self.assertEqual(len(comps), 2 * len(cases))
+                self.assertEqual(len(motions), 2 * 2 * len(cases))  # pitch and plunge, two surfaces
+                for r in comps:
+                    c = cases[r["case"]]["components"][r["component"].decode()]
+                    for key in ["CN", "CA", "CY", "Cm", "Cn", "Cl", "Ch"]:
+                        self.assertAlmostEqual(r[key], c[key], places=12)
+                for r in motions:
+                    ch = cases[r["case"]]["motions"][r["motion"].decode()]["components"][r["component"].decode()]["Ch"]
+                    self.assertAlmostEqual(r["Ch_re"], ch["re"], places=12)
+                    self.assertAlmostEqual(r["Ch_im"], ch["im"], places=12)
+
+    def test_a_vertical_fin_yawing_and_sliding_is_a_horizontal_one_pitching_and_plunging(self):
+        # Roll 90 turns the surface onto the x-z plane (normal -y): yaw and side motion of the fin are
+        # the horizontal surface's pitch and plunge seen from above, so (CY, Cn) of the one are (CN, Cm)
+        # of the other, and so are the generalized forces, also with the hypersonic correction.
+        def motions(extra, rigid):
+            j = self.surface_json(count=1, span=2, extra=extra, mach=3, alpha=0,
+                                  method=f'k = 0.2\n[motion]\nrigid = {rigid}\n[reference]\nmoment_center = [0.3, 0, 0]\n')
+            return j["cases"][0], j["derivatives"][0]
+        (fin, fin_row), (flat, flat_row) = motions("roll_deg = 90\n", '["yaw", "side"]'), motions("", '["pitch", "plunge"]')
+        # Its yaw damping C_r - C_betadot (beta = -psi) is the pitch damping C_q + C_alphadot.
+        self.assertAlmostEqual(fin_row["Cnr_minus_Cnbetadot"], flat_row["Cmq_plus_Cmalphadot"], places=10)
+        self.assertAlmostEqual(fin_row["CYr_minus_CYbetadot"], flat_row["CNq_plus_CNalphadot"], places=10)
+        self.assertNotIn("Cmq_plus_Cmalphadot", fin_row)
+        for a, b in (("yaw", "pitch"), ("side", "plunge")):
+            for part in ("re", "im"):
+                self.assertAlmostEqual(fin["motions"][a]["CY"][part], flat["motions"][b]["CN"][part], places=10)
+                self.assertAlmostEqual(fin["motions"][a]["Cn"][part], flat["motions"][b]["Cm"][part], places=10)
+                self.assertAlmostEqual(fin["motions"][a]["CN"][part], 0, places=12)
+        self.assertEqual(fin["gaf"]["modes"], ["yaw", "side"])
+        for part in ("re", "im"):
+            for i in range(2):
+                for jj in range(2):
+                    self.assertAlmostEqual(fin["gaf"][part][i][jj], flat["gaf"][part][i][jj], places=10)
+        self.assertLess(flat["motions"]["pitch"]["Cm"]["im"], 0)  # damped, nose-right yaw too
+
+    def test_a_rolling_wing_is_damped_as_strip_theory_less_its_tip_cones(self):
+        # Rectangle c = 1, semi-span s = 4 (A = 8) rolling right-wing-down (h = -phi x X, incidence
+        # ik phi y/c) at M 2, linear theory: outside the tip Mach cones strip theory is exact for an
+        # incidence linear in y (its odd part integrates to zero over the forecone), DeltaCp = 4a/B;
+        # each tip cone loses, at first order, half its two-dimensional lift (the tip's lift deficit
+        # c^2/(4B) per unit incidence, the one CN_alpha = (4/B)(1 - 1/(2BA)) checks) at arm s. So
+        # Im(Cl)/k = -(4/B)(2s^3/3 - s^2/(2B))/(S c^2), S = 2s c, to O(s/s^3): the deficit's offset
+        # from the tip and the tip's share of the linear part, measured 0.3 % (s = 2..6 fit the
+        # remainder as 0.03 s).
+        j = self.surface_json(span=4, mach=2, alpha=0,
+                              extra="chordwise_panels = 16\nspanwise_panels = 48\n",
+                              method='k = 0.02\n[motion]\nrigid = ["roll", "pitch"]\n[method]\nmodel = "linear"\n')
+        roll = j["cases"][0]["motions"]["roll"]
+        B, s = math.sqrt(3), 4
+        predicted = -(4 / B) * (2 * s ** 3 / 3 - s ** 2 / (2 * B)) / (2 * s)
+        self.assertAlmostEqual(roll["Cl"]["im"] / 0.02 / predicted, 1, delta=6e-3)
+        self.assertLess(roll["Cl"]["im"], 0)  # damped: right wing down lifts it
+        for key in ("CN", "Cm", "CY"):  # antisymmetric: no lift, no pitch
+            self.assertAlmostEqual(abs(complex(roll[key]["re"], roll[key]["im"])), 0, places=10)
+        self.assertAlmostEqual(j["cases"][0]["gaf"]["im"][0][0], roll["Cl"]["im"], places=12)
+        row = j["derivatives"][0]
+        self.assertAlmostEqual(row["Cl_p"], roll["Cl"]["im"] / 0.02, places=10)
+        self.assertAlmostEqual(row["Cn_p"], 0, places=10)
+
+    def test_a_body_of_revolution_yaws_as_it_pitches_and_rolling_turns_its_normal_force(self):
+        # Rolling a body of revolution leaves its surface in place: at alpha = 0 no load; at alpha its
+        # normal force turns with it, d(CY)/d(phi) = -CN (in body axes the wind turns the other way).
+        # Its yaw damping is its pitch damping (to the triangulation, measured 5e-4), and a rolling
+        # body of revolution is undamped (the facets' share, measured 2e-5 of the pitch damping).
+        name = self.write_job('[body]\nkind = "cone"\nhalf_angle_deg = 10\nlength = 1\n'
+                              '[flow]\nmach = 3\nalpha_deg = [0, 4]\nk = 0.1\n'
+                              '[motion]\nrigid = ["roll", "pitch", "plunge", "yaw"]\n')
+        p = run("run", name, "--json")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        out = json.loads(p.stdout)
+        c0, c4 = out["cases"]
+        row = out["derivatives"][0]
+        self.assertAlmostEqual(row["Cnr_minus_Cnbetadot"] / row["Cmq_plus_Cmalphadot"], 1, delta=2e-3)
+        self.assertAlmostEqual(row["CYr_minus_CYbetadot"] / row["CNq_plus_CNalphadot"], 1, delta=2e-3)
+        self.assertLess(abs(row["Cl_p"]), 1e-3 * abs(row["Cmq_plus_Cmalphadot"]))
+        with tempfile.TemporaryDirectory() as d:  # the columns of /derivatives
+            import h5py
+            self.assertEqual(run("run", name, "--out", f"{d}/r.h5", "--quiet").returncode, 0)
+            with h5py.File(f"{d}/r.h5") as f:
+                for key in ("Cl_p", "Cnr_minus_Cnbetadot", "CYr_minus_CYbetadot"):
+                    self.assertAlmostEqual(f["derivatives"][key][0], row[key], places=12)
+        for key in ("CN", "CY", "Cm", "Cn"):
+            self.assertLess(abs(complex(c0["motions"]["roll"][key]["re"], c0["motions"]["roll"][key]["im"])), 1e-9)
+        self.assertAlmostEqual(c4["motions"]["roll"]["CY"]["re"] / -c4["CN"], 1, delta=1e-3)
+
     def test_a_thick_wing_has_wave_drag_and_no_lift_at_zero_incidence(self):
         # Double wedge, 5 % thick, aspect ratio 2 at M 2: linear theory's wave drag is the
         # two-dimensional 4 tau^2 / B (the tip cones' changes cancel in it for this section:
@@ -1494,7 +1597,8 @@ class Cli(unittest.TestCase):
                 (base + 'count = 4\n' + flow, "count > 2"),
                 (base + 'airfoil = "biconvex"\n' + flow, "needs thickness_ratio > 0"),
                 (base + 'thickness_ratio = 0.05\n' + flow, "needs a section"),
-                (base + flow + 'k = 0.1\n[motion]\nrigid = ["pitch", "yaw"]\n', "rigid motion 'yaw'"),
+                (base + flow + 'k = 0.1\n[motion]\nmodes = [{ name = "m1", file = "'
+                 + (SOURCE / "README.md").as_posix() + '" }]\n', "mode files"),
                 (base + flow + 'reynolds_number = 1e6\n', "skin friction"),
                 (base + 'root_chord = 2\n' + flow, "root_chord"),
                 (base + 'chordwise_panels = 500\n' + flow, "chordwise_panels"),

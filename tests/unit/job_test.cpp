@@ -101,8 +101,9 @@ TEST(Job, OtherValidationErrors) {
             std::string::npos);
   EXPECT_EQ(ErrorOf("[body]\nhalf_angle_deg = 5\n[flow]\nmach = 2\nk = 0.1\n"), "");
   EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n[flow]\nmach = 2\nk = -1\n").find("[0, 50]"), std::string::npos);
-  EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n[flow]\nmach = 2\n[motion]\nrigid = [\"roll\"]\n").find("job.toml:6:"),
-            std::string::npos);
+  EXPECT_NE(
+      ErrorOf("[body]\nhalf_angle_deg = 5\n[flow]\nmach = 2\n[motion]\nrigid = [\"twist\"]\n").find("job.toml:6:"),
+      std::string::npos);
   EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n[flow]\nmach = 2\n[motion]\nrigid = []\n").find("no motion"),
             std::string::npos);
   EXPECT_NE(ErrorOf("[body]\nhalf_angle_deg = 5\n[flow]\nmach = 2\n[motion]\nmodes = [{name = \"b\", file = \"nope.csv\"}]\n")

@@ -46,6 +46,10 @@ MotionField SideMotion(const Panels& p, double ref_length) {
   return Rigid(p, "side", ref_length * Eigen::Vector3d::UnitY(), Eigen::Vector3d::Zero(), 0, ref_length, false);
 }
 
+MotionField RollMotion(const Panels& p, double ref_length) {
+  return Rigid(p, "roll", Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitX(), 0, ref_length, false);
+}
+
 MotionField VertexMotion(const SurfaceMesh& mesh, const Panels& p, const std::string& name,
                          const std::vector<Eigen::Vector3d>& u, double ref_length) {
   if (u.size() != mesh.vertices.size())

@@ -103,6 +103,11 @@ std::vector<double> GeneralizedForceWeights(const Panels& p, const MotionField& 
   return g;
 }
 
+RateDamping RateDampingOf(std::complex<double> cy, std::complex<double> cn, std::complex<double> cl, double k) {
+  if (!(k > 0)) throw InputError("k", "damping derivatives need a reduced frequency k > 0");
+  return {cy.imag() / k, cn.imag() / k, cl.imag() / k};
+}
+
 PitchPlungeDerivatives DerivativesFromPitchPlunge(std::complex<double> cn_pitch, std::complex<double> cm_pitch,
                                                   std::complex<double> cn_plunge, std::complex<double> cm_plunge,
                                                   double k) {

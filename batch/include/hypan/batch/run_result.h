@@ -81,6 +81,12 @@ struct DerivativeRow {
     double CNq_plus_CNalphadot = 0, Cmq_plus_Cmalphadot = 0, CN_alphadot = 0, Cm_alphadot = 0, CN_q = 0, Cm_q = 0;
   };
   std::optional<Dynamic> dynamic;
+  // With yaw (roll) among the motions: its damping at α = β = 0 and the same k_eval, Im(C)/k per
+  // unit rate r L_ref/V (p L_ref/V), times rate_factor: yaw gives C_r − C_β̇ (β = −ψ), roll C_p.
+  struct Damping {
+    double CY = 0, Cn = 0, Cl = 0;
+  };
+  std::optional<Damping> yaw_damping, roll_damping;
   // model = "unified": the equivalent Mach number, the superinclination margin it leaves
   // (1 - β_e tan δ at the steepest active panel) and the rotationality-corrected and clamped
   // (local cone beyond the attached range at M∞) panel counts.

@@ -146,6 +146,9 @@ class HarmonicPoint {
   // With pitch and plunge among the motions: their derivatives at α = β = 0 (k = 0: the k -> 0
   // limit, evaluated at kQuasiSteadyK); rates per q L_ref / V.
   const std::optional<PitchPlungeDerivatives>& dynamic() const { return dynamic_; }
+  // With yaw (roll) among the motions: its damping at α = β = 0, as dynamic()'s.
+  const std::optional<RateDamping>& yaw_damping() const { return yaw_damping_; }
+  const std::optional<RateDamping>& roll_damping() const { return roll_damping_; }
   double k_eval() const { return k_eval_; }
   // k > 0: the harmonic model (nullptr at k = 0, where only the derivatives exist).
   const UnsteadyLinearModel* model() const { return model_.get(); }
@@ -166,6 +169,7 @@ class HarmonicPoint {
   double k_ = 0, k_eval_ = 0;
   std::unique_ptr<UnsteadyLinearModel> model_;
   std::optional<PitchPlungeDerivatives> dynamic_;
+  std::optional<RateDamping> yaw_damping_, roll_damping_;
   std::string warning_;
 };
 

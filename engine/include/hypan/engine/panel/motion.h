@@ -32,6 +32,8 @@ MotionField PitchMotion(const Panels& panels, double pivot_x, double ref_length)
 MotionField PlungeMotion(const Panels& panels, double ref_length);
 MotionField YawMotion(const Panels& panels, double pivot_x, double ref_length);
 MotionField SideMotion(const Panels& panels, double ref_length);
+// Roll φ about the x axis, right-wing-down: h = −φ x̂ × X.
+MotionField RollMotion(const Panels& panels, double ref_length);
 
 // An elastic (or any) mode from displacements at the mesh vertices, in mesh length units per
 // unit generalized coordinate. `panels` must be MakePanels(mesh). Throws InputError("mode") if

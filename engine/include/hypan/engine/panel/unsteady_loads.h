@@ -56,4 +56,12 @@ PitchPlungeDerivatives DerivativesFromPitchPlunge(std::complex<double> cn_pitch,
                                                   std::complex<double> cn_plunge, std::complex<double> cm_plunge,
                                                   double k);
 
+// The lateral damping of a rotation oscillating at reduced frequency k > 0, Im(C)/k per unit
+// rate (rates per r L_ref / V, p L_ref / V): yaw ψ (nose-right, so β = −ψ and β̇ = −r) gives
+// C_r − C_β̇; roll φ (right-wing-down) gives C_p.
+struct RateDamping {
+  double CY = 0, Cn = 0, Cl = 0;
+};
+RateDamping RateDampingOf(std::complex<double> cy, std::complex<double> cn, std::complex<double> cl, double k);
+
 }  // namespace hypan::engine
