@@ -4,14 +4,17 @@
 
     python/lifting_surface_validation.py [--hypan build/bin/hypan] [--out docs/validation]
 
-Writes lifting_surfaces.md (tables) and lifting_cn_alpha.png, lifting_pitch_damping.png in --out.
+Writes lifting_surfaces.md (tables) and lifting_cn_alpha.png, lifting_pitch_damping.png,
+lifting_roll_damping.png in --out.
 References, all closed-form linear theory and independent of hypan's code:
   - delta wing, apex semi-angle eps: CN_alpha = 4/B with supersonic edges (B tan eps > 1), and
     2 pi tan eps / E(sqrt(1 - B^2 tan^2 eps)) with subsonic ones (Stewart 1946);
   - rectangle of aspect ratio A, B A >= 1: CN_alpha = (4/B)(1 - 1/(2 B A));
   - two-dimensional flat plate pitching about mid-chord, k -> 0 (the oscillating airfoil's kernel
     expanded to first order in k): Cmq + Cmalphadot = -(M^2 - 2)/(3 B^3) per q c/V, whose limit is
-    first-order piston theory's -1/(3M); a finite wing's tips change it.
+    first-order piston theory's -1/(3M); a finite wing's tips change it;
+  - rectangle rolling, k -> 0: strip theory (exact outside the tip Mach cones for an incidence
+    linear in y) less the tip cones' first-order loss, to O(s) of O(s^3).
 """
 import argparse
 import json
@@ -123,6 +126,39 @@ def main():
     fig.tight_layout()
     fig.savefig(out / "lifting_pitch_damping.png", dpi=110)
     lines += ["", "![pitch damping](lifting_pitch_damping.png)", ""]
+
+    # Roll damping of rectangles (chord 1, semi-span s = A/2), k -> 0, per p c/V.
+    lines += ["## Roll damping of rectangles (k -> 0, per p c/V)", "",
+              "Outside the tip Mach cones strip theory is exact for an incidence linear in y (its odd part",
+              "integrates to zero over the forecone): DeltaCp = 4 p y/(V B). Each tip cone loses, at first order,",
+              "half its two-dimensional lift (the deficit c^2/(4B) per unit incidence that CN_alpha's",
+              "(4/B)(1 - 1/(2BA)) also holds) at arm s: Cl_p = -(4/B)(2s^3/3 - s^2/(2B))/(2s). The remainder is",
+              "O(s) against O(s^3) (the deficit's offset from the tip, the tip's share of the linear part), so",
+              "the ratio tends to 1 as 1/(BA)^2: the last column, (ratio - 1)(B A)^2, stays of order one.", "",
+              "| A | M | B A | hypan Cl_p | strip less tip cones | ratio | (ratio - 1)(B A)^2 |",
+              "|---|---|---|---|---|---|---|"]
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for aspect, color in [(2, "C0"), (4, "C1"), (8, "C2")]:
+        ms = [1.5, 2.0, 3.0, 5.0]
+        job = wing_job(1, 1, aspect / 2, ms, 16, extra="k = 0.0\n[motion]\nrigid = [\"roll\"]\n")
+        job = job.replace("spanwise_panels = 16", f"spanwise_panels = {min(64, 8 * aspect)}")
+        rows = run(a.hypan, job)["derivatives"]
+        x, y = [], []
+        for r in rows:
+            m, b, sp = r["mach"], math.sqrt(r["mach"] ** 2 - 1), aspect / 2
+            formula = -(4 / b) * (2 * sp ** 3 / 3 - sp ** 2 / (2 * b)) / (2 * sp)
+            ratio = r["Cl_p"] / formula
+            lines.append(f"| {aspect} | {m:g} | {b * aspect:.2f} | {r['Cl_p']:.5f} | {formula:.5f} | "
+                         f"{ratio:.4f} | {(ratio - 1) * (b * aspect) ** 2:.2f} |")
+            x.append(1 / (b * aspect))
+            y.append(r["Cl_p"] / formula)
+        ax.plot(x, y, "o", mfc="none", color=color, label=f"hypan, A = {aspect}")
+    ax.axhline(1, color="k", lw=0.8)
+    ax.set(xlabel="1/(B A)", ylabel="Cl_p / (strip theory less tip cones)", title="rolling rectangles, linear theory")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "lifting_roll_damping.png", dpi=110)
+    lines += ["", "![roll damping](lifting_roll_damping.png)", ""]
     (out / "lifting_surfaces.md").write_text("\n".join(lines) + "\n")
     print(f"wrote {out / 'lifting_surfaces.md'}")
 

@@ -75,6 +75,7 @@ struct DerivativeRowH5 {
   double k_eval, CNq_plus_CNalphadot, Cmq_plus_Cmalphadot, CN_alphadot, Cm_alphadot, CN_q, Cm_q;
   double mach_equivalent, superinclination_margin, corrected_panels, clamped_panels;
   double CYr_minus_CYbetadot, Cnr_minus_Cnbetadot, Clr_minus_Clbetadot, CY_p, Cn_p, Cl_p;
+  double CY_beta, Cn_beta, Cl_beta;
   char method[kMethodChars];  // the "auto" [method] options as resolved: "key=value; key=value"
 };
 // /motions: one row per (case, motion), `case` indexing /cases; /gaf: one row per (case, i, j).
@@ -186,7 +187,7 @@ hid_t CaseType(bool with_hinge, const std::vector<std::string>& body_keys) {
 
 // The columns a derivatives table has beyond the static ones.
 struct DerivativeColumns {
-  bool dynamic = false, unified = false, choices = false, yaw = false, roll = false;
+  bool dynamic = false, unified = false, choices = false, yaw = false, roll = false, sideslip = false;
 };
 
 hid_t DerivativeType(const std::vector<std::string>& body_keys, const DerivativeColumns& with) {
@@ -197,6 +198,7 @@ hid_t DerivativeType(const std::vector<std::string>& body_keys, const Derivative
   H5Tinsert(t, "status", HOFFSET(DerivativeRowH5, status), s8);
   H5Tinsert(t, "message", HOFFSET(DerivativeRowH5, message), sm);
   HYPAN_F(CN_alpha), HYPAN_F(Cm_alpha), HYPAN_F(xcp);
+  if (with.sideslip) HYPAN_F(CY_beta), HYPAN_F(Cn_beta), HYPAN_F(Cl_beta);
   InsertBodyColumns<DerivativeRowH5>(t, body_keys);
   if (with.dynamic) {
     HYPAN_F(k_eval), HYPAN_F(CNq_plus_CNalphadot), HYPAN_F(Cmq_plus_Cmalphadot), HYPAN_F(CN_alphadot);
@@ -299,6 +301,7 @@ DerivativeRowH5 ToRow(const DerivativeRow& d) {
     r.k_eval = y.k_eval, r.CNq_plus_CNalphadot = y.CNq_plus_CNalphadot, r.Cmq_plus_Cmalphadot = y.Cmq_plus_Cmalphadot;
     r.CN_alphadot = y.CN_alphadot, r.Cm_alphadot = y.Cm_alphadot, r.CN_q = y.CN_q, r.Cm_q = y.Cm_q;
   }
+  if (d.sideslip) r.CY_beta = d.sideslip->CY_beta, r.Cn_beta = d.sideslip->Cn_beta, r.Cl_beta = d.sideslip->Cl_beta;
   if (d.yaw_damping)
     r.CYr_minus_CYbetadot = d.yaw_damping->CY, r.Cnr_minus_Cnbetadot = d.yaw_damping->Cn,
     r.Clr_minus_Clbetadot = d.yaw_damping->Cl;
@@ -321,6 +324,7 @@ DerivativeRow FromRow(const DerivativeRowH5& r, const std::vector<std::string>& 
   d.message = Get(r.message);
   d.CN_alpha = r.CN_alpha, d.Cm_alpha = r.Cm_alpha, d.xcp = r.xcp;
   d.body = GetBody(r, body_keys);
+  if (with.sideslip) d.sideslip = DerivativeRow::Sideslip{r.CY_beta, r.Cn_beta, r.Cl_beta};
   if (with.yaw)
     d.yaw_damping = DerivativeRow::Damping{r.CYr_minus_CYbetadot, r.Cnr_minus_Cnbetadot, r.Clr_minus_Clbetadot};
   if (with.roll) d.roll_damping = DerivativeRow::Damping{r.CY_p, r.Cn_p, r.Cl_p};
@@ -486,6 +490,7 @@ void WriteGroupTables(hid_t where, const GroupResult& g, bool has_hinge) {
     with.choices = with.choices || !d.choices.empty();
     with.yaw = with.yaw || d.yaw_damping.has_value();
     with.roll = with.roll || d.roll_damping.has_value();
+    with.sideslip = with.sideslip || d.sideslip.has_value();
   }
   const std::vector<std::string> keys = BodyKeysOf(g);
   const Id ct(CaseType(has_hinge, keys), H5Tclose, "case type"),
@@ -590,9 +595,10 @@ void ReadResultTables(hid_t file, const std::string& what, std::vector<CaseResul
     with.unified = HasMember(set, "mach_equivalent");
     with.yaw = HasMember(set, "Cnr_minus_Cnbetadot");
     with.roll = HasMember(set, "Cl_p");
+    with.sideslip = HasMember(set, "Cn_beta");
   }
   const Id ct(CaseType(true, SweptParameterKeys()), H5Tclose, "case type"),
-      dt(DerivativeType(SweptParameterKeys(), {true, true, true, true, true}), H5Tclose, "derivative type");
+      dt(DerivativeType(SweptParameterKeys(), {true, true, true, true, true, true}), H5Tclose, "derivative type");
   for (const auto& r : ReadTable<CaseRow>(file, "cases", ct)) cases.push_back(FromRow(r, hinge, split, keys));
   for (const auto& r : ReadTable<DerivativeRowH5>(file, "derivatives", dt))
     derivatives.push_back(FromRow(r, keys, with));

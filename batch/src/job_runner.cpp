@@ -84,6 +84,11 @@ void CheckDerivatives(DerivativeRow& d) {
   bad.Check("CN_alpha", d.CN_alpha);
   bad.Check("Cm_alpha", d.Cm_alpha);
   bad.Check("xcp", d.xcp);
+  if (d.sideslip) {
+    bad.Check("CY_beta", d.sideslip->CY_beta);
+    bad.Check("Cn_beta", d.sideslip->Cn_beta);
+    bad.Check("Cl_beta", d.sideslip->Cl_beta);
+  }
   if (d.dynamic) {
     const auto& y = *d.dynamic;
     bad.Check("CNq_plus_CNalphadot", y.CNq_plus_CNalphadot);
@@ -104,6 +109,7 @@ void CheckDerivatives(DerivativeRow& d) {
 
 void BlankDerivatives(DerivativeRow& d) {
   d.CN_alpha = d.Cm_alpha = d.xcp = kNaN;
+  if (d.sideslip) *d.sideslip = {kNaN, kNaN, kNaN};
   if (d.dynamic) {
     auto& y = *d.dynamic;
     y.CNq_plus_CNalphadot = y.Cmq_plus_Cmalphadot = y.CN_alphadot = y.Cm_alphadot = y.CN_q = y.Cm_q = kNaN;

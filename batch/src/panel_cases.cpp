@@ -250,6 +250,7 @@ std::optional<engine::MachPoint> StartMach(PanelRun& run, double mach, Derivativ
   row.message = point->warning();
   row.CN_alpha = point->CN_alpha();
   row.Cm_alpha = point->Cm_alpha();
+  if (const auto& s = point->sideslip()) row.sideslip = DerivativeRow::Sideslip{s->CY_beta, s->Cn_beta, s->Cl_beta};
   row.xcp = point->xcp();
   if (!run.options.cp_vtp.empty() && !point->newtonian().empty())  // which panels are Newtonian, to see
     run.blunt_faces.push_back({fmt::format("Newtonian M={}", mach),

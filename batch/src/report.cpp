@@ -1,6 +1,7 @@
 #include "hypan/batch/report.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -156,6 +157,11 @@ nlohmann::json RunResultJson(const RunResult& r) {
     nlohmann::json row{{"mach", d.mach}, {"k", d.k}, {"status", d.status}, {"message", d.message},
                        {"CN_alpha", d.CN_alpha}, {"Cm_alpha", d.Cm_alpha}, {"xcp", d.xcp}};
     if (!d.body.empty()) AddSweptJson(row, d.body);
+    if (d.sideslip) {
+      row["CY_beta"] = d.sideslip->CY_beta;
+      row["Cn_beta"] = d.sideslip->Cn_beta;
+      row["Cl_beta"] = d.sideslip->Cl_beta;
+    }
     if (d.dynamic) {
       const auto& y = *d.dynamic;
       row["k_eval"] = y.k_eval;
@@ -294,22 +300,35 @@ std::string RunResultTable(const Job& job, const RunResult& r) {
                                [](const DerivativeRow&d) { return d.yaw_damping.has_value(); }),
              roll = std::any_of(r.derivatives.begin(), r.derivatives.end(),
                                 [](const DerivativeRow&d) { return d.roll_damping.has_value(); });
-  if (yaw || roll) {
-    out += "\nlateral damping (per radian, about the moment centre, at alpha = beta = 0)\n";
-    out += fmt::format("{:>7} {:>6}{}{}\n", "mach", "k",
+  // The sideslip columns where they say something (a planar wing's are zero; JSON and HDF5 keep them).
+  const bool sideslip = std::any_of(r.derivatives.begin(), r.derivatives.end(), [](const DerivativeRow& d) {
+    return d.sideslip && std::max({std::abs(d.sideslip->CY_beta), std::abs(d.sideslip->Cn_beta),
+                                   std::abs(d.sideslip->Cl_beta)}) > 1e-9;
+  });
+  if (sideslip || yaw || roll) {
+    out += "\nlateral derivatives (per radian, about the moment centre, at alpha = beta = 0)\n";
+    out += fmt::format("{:>7} {:>6}{}{}{}\n", "mach", "k",
+                       sideslip ? fmt::format(" {:>10} {:>10} {:>10}", "CY_beta", "Cn_beta", "Cl_beta") : "",
                        yaw ? fmt::format(" {:>10} {:>10} {:>10}", "CYr-CYbd", "Cnr-Cnbd", "Clr-Clbd") : "",
                        roll ? fmt::format(" {:>10} {:>10} {:>10}", "CY_p", "Cn_p", "Cl_p") : "");
-    auto three = [](const std::optional<DerivativeRow::Damping>& v) {
-      return v ? fmt::format(" {:>10.5f} {:>10.5f} {:>10.5f}", v->CY, v->Cn, v->Cl) : fmt::format("{:>33}", "");
+    auto three = [](bool has, double a, double b, double c) {
+      return has ? fmt::format(" {:>10.5f} {:>10.5f} {:>10.5f}", a, b, c) : fmt::format("{:>33}", "");
+    };
+    auto damping = [&](const std::optional<DerivativeRow::Damping>& v) {
+      return v ? three(true, v->CY, v->Cn, v->Cl) : three(false, 0, 0, 0);
     };
     for (const auto& d : r.derivatives) {
       if (d.status != "ok") continue;  // the row above gives the reason
-      out += fmt::format("{:>7.3f} {:>6.3f}{}{}\n", d.mach, d.k, yaw ? three(d.yaw_damping) : "",
-                         roll ? three(d.roll_damping) : "");
+      const auto& s = d.sideslip;
+      out +=
+          fmt::format("{:>7.3f} {:>6.3f}{}{}{}\n", d.mach, d.k,
+                      sideslip ? three(s.has_value(), s ? s->CY_beta : 0, s ? s->Cn_beta : 0, s ? s->Cl_beta : 0) : "",
+                      yaw ? damping(d.yaw_damping) : "", roll ? damping(d.roll_damping) : "");
     }
-    out +=
-        "  yaw: C_r - C_betadot (beta = -psi); roll: C_p (right-wing-down); rates per r L_ref/V, p L_ref/V unless "
-        "rate_normalization = \"qL/2V\"\n";
+    if (yaw || roll)
+      out +=
+          "  yaw: C_r - C_betadot (beta = -psi); roll: C_p (right-wing-down); rates per r L_ref/V, p L_ref/V "
+          "unless rate_normalization = \"qL/2V\"\n";
   }
   return out;
 }

@@ -153,7 +153,7 @@ RigidField RigidFieldOf(const std::string& name, double ref_length) {
 
 struct MotionSolution {
   std::string name;
-  std::vector<std::complex<double>> dcp;
+  std::vector<std::complex<double>> incidence, dcp;  // per surface quad
 };
 
 std::vector<MotionSolution> SolveMotions(const SurfacePlane& p, const engine::LiftingSurfaceMesh& mesh, const Job& job,
@@ -171,30 +171,45 @@ std::vector<MotionSolution> SolveMotions(const SurfacePlane& p, const engine::Li
       const Eigen::Vector3d x = Eigen::Vector3d(q.CentroidX(), 0, 0) + q.CentroidY() * p.span_dir;
       a[i] = std::complex<double>(-slope, -kl * (f.t + f.omega.cross(x - pivot)).dot(p.normal));
     }
-    out.push_back({name, engine::SolvePlanarLiftingHarmonic(mesh, kl, a, options)});
+    out.push_back({name, a, engine::SolvePlanarLiftingHarmonic(mesh, kl, a, options)});
   }
   return out;
 }
 
-// The factor on every motion's lifting pressure about a mean state, per surface quad (the same
-// for all motions): with model = "unified" the mean of the two sides' exact-over-linear slopes at
-// their mean turning angles (engine/lifting/surface_correction.h), else 1. Beyond a shock's
-// detachment linear theory's 1, and `detached` is set.
-std::vector<double> MotionFactors(const engine::Planform& p, const MachSolution& ms,
-                                  const std::vector<double>& incidence, bool corrected, double mach, double gamma,
-                                  bool* detached = nullptr) {
-  std::vector<double> out(ms.unit.size(), 1.0);
+// The corrected normal pressure's linearization about a mean state, per surface quad (the same for
+// every motion and derivative): a change δa of the incidence with linear lifting pressure δΔCp
+// changes Cp_lower − Cp_upper by ratio δΔCp + gain δa. With model = "unified" each side's corrected
+// pressure is R(θ) P (P its linear pressure, θ its turning angle), so ratio = (R_l + R_u)/2 and
+// gain = R_l' P_l + R_u' P_u (engine/lifting/surface_correction.h; the upper side turns by −δa):
+// the exact derivative of the steady loads. Linear theory: ratio 1, gain 0. Beyond a shock's
+// detachment linear theory's, and `detached` is set.
+struct Linearization {
+  std::vector<double> ratio, gain;
+};
+Linearization Linearize(const engine::Planform& p, const MachSolution& ms, const std::vector<double>& incidence,
+                        const std::vector<double>& mean_lift, bool corrected, double mach, double gamma,
+                        bool* detached = nullptr) {
+  Linearization out{std::vector<double>(ms.unit.size(), 1.0), std::vector<double>(ms.unit.size(), 0.0)};
   if (!corrected) return out;
+  using engine::CorrectionKind;
   const engine::SideRatios r =
-      engine::ExactSurfaceRatios(p, ms.mesh, mach, gamma, incidence, ms.slope, engine::CorrectionKind::kSlope);
+      engine::ExactSurfaceRatios(p, ms.mesh, mach, gamma, incidence, ms.slope, CorrectionKind::kPressure);
+  const engine::SideRatios d =
+      engine::ExactSurfaceRatios(p, ms.mesh, mach, gamma, incidence, ms.slope, CorrectionKind::kPressureDerivative);
   if (detached && r.detached_angle_deg > 0) *detached = true;
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] = 0.5 * (r.lower[i] + r.upper[i]);
+  for (std::size_t i = 0; i < out.ratio.size(); ++i) {
+    out.ratio[i] = 0.5 * (r.lower[i] + r.upper[i]);
+    out.gain[i] =
+        d.lower[i] * (ms.thickness_cp[i] + 0.5 * mean_lift[i]) + d.upper[i] * (ms.thickness_cp[i] - 0.5 * mean_lift[i]);
+  }
   return out;
 }
 
-std::vector<std::complex<double>> Scaled(const MotionSolution& m, const std::vector<double>& factors) {
-  std::vector<std::complex<double>> out = m.dcp;
-  for (std::size_t i = 0; i < out.size(); ++i) out[i] *= factors[i];
+// A change's normal pressure: its linear lifting pressure and incidence through the linearization.
+template <class T>
+std::vector<T> Linearized(const Linearization& lin, const std::vector<T>& dcp, const std::vector<T>& incidence) {
+  std::vector<T> out(dcp.size());
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = lin.ratio[i] * dcp[i] + lin.gain[i] * incidence[i];
   return out;
 }
 
@@ -259,13 +274,23 @@ DerivativeRow SolveRow(const SurfaceRun& run, double mach, double k, MachSolutio
                                      : "model = \"linear\": linear supersonic lifting-surface theory"});
   try {
     ms = SolveMach(run.plane, run.s, mach);
-    // Per unit α at α = β = 0: the plane's incidence V̂·n grows by n_z α.
-    std::vector<double> per_alpha(ms.unit.size());
-    for (std::size_t i = 0; i < per_alpha.size(); ++i) per_alpha[i] = run.plane.normal.z() * ms.unit[i];
-    const engine::BodyLoads l = Integrate(run.plane, run.s, ms.mesh, per_alpha, {}, run.ref).total;
+    // Every derivative at α = β = 0, δ = 0: the correction's linearization there (ratio 1 and gain
+    // 0 on a flat plate; a thick section's sides turn by its slopes).
+    const std::vector<double> zero(ms.unit.size(), 0.0);
+    const Linearization lin = Linearize(run.plane.planform, ms, zero, zero, run.corrected, mach, job.flow.gamma);
+    // Per unit α (β) at α = β = 0: the plane's incidence V̂·n grows by (dV̂/dα)·n α.
+    const engine::FlowDirection v0 = engine::FlowDirectionOf(0, 0);
+    auto static_loads = [&](const Eigen::Vector3d& dv) {
+      const std::vector<double> a(ms.unit.size(), dv.dot(run.plane.normal));
+      std::vector<double> dcp(ms.unit.size());
+      for (std::size_t i = 0; i < dcp.size(); ++i) dcp[i] = a[i] * ms.unit[i];
+      return Integrate(run.plane, run.s, ms.mesh, Linearized(lin, dcp, a), {}, run.ref).total;
+    };
+    const engine::BodyLoads l = static_loads(v0.dv_alpha), lb = static_loads(v0.dv_beta);
     d.CN_alpha = l.CN;
     d.Cm_alpha = l.Cm;
     d.xcp = std::abs(l.CN) > 1e-12 ? run.ref.moment_center.x() / run.ref.length - l.Cm / l.CN : 0.0;
+    d.sideslip = DerivativeRow::Sideslip{lb.CY, lb.Cn, lb.Cl};
     if (!job.Unsteady()) return d;
     const double k_eval = k > 0 ? k : engine::kQuasiSteadyK;
     motions = SolveMotions(run.plane, ms.mesh, job, run.ref, k_eval);
@@ -273,11 +298,8 @@ DerivativeRow SolveRow(const SurfaceRun& run, double mach, double k, MachSolutio
       return std::find_if(motions.begin(), motions.end(), [&](const MotionSolution& m) { return m.name == name; });
     };
     const auto pitch = named("pitch"), plunge = named("plunge"), yaw = named("yaw"), roll = named("roll");
-    const std::vector<double> factors =
-        MotionFactors(run.plane.planform, ms, std::vector<double>(ms.unit.size(), 0.0), run.corrected, mach,
-                      job.flow.gamma);  // α = β = 0, δ = 0
     auto loads = [&](const MotionSolution& m) {
-      return IntegrateComplex(run.plane, run.s, ms.mesh, Scaled(m, factors), run.ref);
+      return IntegrateComplex(run.plane, run.s, ms.mesh, Linearized(lin, m.dcp, m.incidence), run.ref);
     };
     const double rf = job.motion.rate_factor;
     if (pitch != motions.end() && plunge != motions.end()) {
@@ -343,18 +365,21 @@ void SteadyLoads(const SurfaceRun& run, const MachSolution& ms, double mach, con
   }
 }
 
-// The motions about the case's mean state, and the generalized forces Q_ij over the motions:
-// pitch does the work of the moment about its pivot, plunge that of CN (the rigid fields).
+// The motions about the case's mean state (the correction linearized there), and the generalized
+// forces Q_ij over the motions (GeneralizedForce).
 void MotionLoads(const SurfaceRun& run, const MachSolution& ms, const std::vector<MotionSolution>& motions, double mach,
-                 const std::vector<double>& incidence, CaseResult& r) {
+                 const std::vector<double>& incidence, double a_free, double a_deflection, CaseResult& r) {
   engine::LoadReference about_pivot = run.ref;
   about_pivot.moment_center = {run.job.motion.pivot.value_or(run.ref.moment_center.x()), 0, 0};
   std::vector<ComplexLoads> at_pivot;
   bool detached = false;
-  const std::vector<double> factors =
-      MotionFactors(run.plane.planform, ms, incidence, run.corrected, mach, run.job.flow.gamma, &detached);
+  std::vector<double> mean_lift(ms.unit.size());
+  for (std::size_t i = 0; i < mean_lift.size(); ++i)
+    mean_lift[i] = a_free * ms.unit[i] + a_deflection * ms.deflection[i];
+  const Linearization lin =
+      Linearize(run.plane.planform, ms, incidence, mean_lift, run.corrected, mach, run.job.flow.gamma, &detached);
   for (const MotionSolution& m : motions) {
-    const std::vector<std::complex<double>> cp = Scaled(m, factors);
+    const std::vector<std::complex<double>> cp = Linearized(lin, m.dcp, m.incidence);
     const ComplexLoads l = IntegrateComplex(run.plane, run.s, ms.mesh, cp, run.ref);
     r.motions.push_back({m.name, l.CN, l.CA, l.CY, l.Cm, l.Cn, l.Cl, std::nullopt, {}});
     for (int c = 0; c < run.s.count; ++c) r.motions.back().component_Ch.emplace_back(run.plane.names[c], l.hinge[c]);
@@ -408,7 +433,7 @@ RunResult RunSurfaceJob(const Job& job) {
         try {
           const std::vector<double> incidence = PanelIncidence(run, ms, a_free, a_deflection);
           SteadyLoads(run, ms, mach, incidence, a_free, a_deflection, a, b, d.xcp, r);
-          if (!motions.empty()) MotionLoads(run, ms, motions, mach, incidence, r);
+          if (!motions.empty()) MotionLoads(run, ms, motions, mach, incidence, a_free, a_deflection, r);
           if (r.message.empty() && std::abs(a_free) + std::abs(a_deflection) > std::sin(15 * kDeg))
             r.message = "incidence beyond 15 deg: thin-surface theory without leading-edge separation";
         } catch (const engine::Error& e) {

@@ -210,27 +210,38 @@ MachPoint::MachPoint(const PanelAnalysis& analysis, double mach)
         "is that low",
         warning_.empty() ? "" : "; ", base_cp_, kernels::VacuumCp(mach, base_options_.gamma), mach);
   const LoadReference& ref = analysis.reference();
-  BodyLoads la = IntegrateLoads(analysis.body(), f0_.cp_alpha, ref, analysis.included_components());
-  if (spec.wind_axes) {  // the axes turn with α: the derivative of the wind-axis solutions themselves
-    const double h = kWindDerivativeStep;
-    const BodyLoads up = SolveInWindAxes(h, 0, false).loads, down = SolveInWindAxes(-h, 0, false).loads;
-    la.CN = (up.CN - down.CN) / (2 * h);
-    la.Cm = (up.Cm - down.Cm) / (2 * h);
-  }
-  if (spec.flight) {  // the friction's part, by a central difference (it costs one pass over the panels)
-    const double h = 1e-4;
-    std::vector<double> up(f0_.cp), down(f0_.cp);
-    for (std::size_t i = 0; i < up.size(); ++i) up[i] += h * f0_.cp_alpha[i], down[i] -= h * f0_.cp_alpha[i];
-    const Panels& body = analysis.body();
-    const BodyLoads fu = IntegrateTractionLoads(body, Friction(up, h, 0).traction, ref, analysis.included_components());
-    const BodyLoads fd =
-        IntegrateTractionLoads(body, Friction(down, -h, 0).traction, ref, analysis.included_components());
-    la.CN += (fu.CN - fd.CN) / (2 * h);
-    la.Cm += (fu.Cm - fd.Cm) / (2 * h);
-  }
+  // The loads' derivative along α (along_alpha) or β per radian at zero incidence.
+  auto derivative = [&](bool along_alpha) {
+    const std::vector<double>& dcp = along_alpha ? f0_.cp_alpha : f0_.cp_beta;
+    BodyLoads l = IntegrateLoads(analysis.body(), dcp, ref, analysis.included_components());
+    auto add = [&](const BodyLoads& up, const BodyLoads& down, double h, bool replace) {
+      for (double BodyLoads::*c : {&BodyLoads::CN, &BodyLoads::Cm, &BodyLoads::CY, &BodyLoads::Cn, &BodyLoads::Cl})
+        l.*c = (replace ? 0.0 : l.*c) + (up.*c - down.*c) / (2 * h);
+    };
+    const double a = along_alpha ? 1.0 : 0.0, b = 1.0 - a;
+    if (spec.wind_axes) {  // the axes turn with α: the derivative of the wind-axis solutions themselves
+      const double h = kWindDerivativeStep;
+      add(SolveInWindAxes(a * h, b * h, false).loads, SolveInWindAxes(-a * h, -b * h, false).loads, h, true);
+    }
+    if (spec.flight) {  // the friction's part, by a central difference (it costs one pass over the panels)
+      const double h = 1e-4;
+      std::vector<double> up(f0_.cp), down(f0_.cp);
+      for (std::size_t i = 0; i < up.size(); ++i) up[i] += h * dcp[i], down[i] -= h * dcp[i];
+      const Panels& body = analysis.body();
+      const auto& inc = analysis.included_components();
+      add(IntegrateTractionLoads(body, Friction(up, a * h, b * h).traction, ref, inc),
+          IntegrateTractionLoads(body, Friction(down, -a * h, -b * h).traction, ref, inc), h, false);
+    }
+    return l;
+  };
+  const BodyLoads la = derivative(true);
   CN_alpha_ = la.CN;
   Cm_alpha_ = la.Cm;
   xcp_ = ref.moment_center.x() / ref.length - la.Cm / la.CN;
+  if (!analysis.body().mirror_y) {  // a half body holds no antisymmetric flow
+    const BodyLoads lb = derivative(false);
+    sideslip_ = SideslipDerivatives{lb.CY, lb.Cn, lb.Cl};
+  }
 }
 
 std::vector<AutomaticChoice> MachPoint::BuildModel(const Panels& panels, bool with_rates) {

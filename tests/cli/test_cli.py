@@ -1458,6 +1458,13 @@ class Cli(unittest.TestCase):
         self.assertAlmostEqual(fin_row["Cnr_minus_Cnbetadot"], flat_row["Cmq_plus_Cmalphadot"], places=10)
         self.assertAlmostEqual(fin_row["CYr_minus_CYbetadot"], flat_row["CNq_plus_CNalphadot"], places=10)
         self.assertNotIn("Cmq_plus_Cmalphadot", fin_row)
+        # Static: wind from starboard pushes the fin to port, aft of the moment centre it turns the
+        # nose into the wind (CY_beta = -CN_alpha, Cn_beta = -Cm_alpha > 0); a flat surface has none.
+        self.assertAlmostEqual(fin_row["CY_beta"], -flat_row["CN_alpha"], places=10)
+        self.assertAlmostEqual(fin_row["Cn_beta"], -flat_row["Cm_alpha"], places=10)
+        self.assertGreater(fin_row["Cn_beta"], 0)
+        for key in ("CY_beta", "Cn_beta", "Cl_beta"):
+            self.assertAlmostEqual(flat_row[key], 0, places=12)
         for a, b in (("yaw", "pitch"), ("side", "plunge")):
             for part in ("re", "im"):
                 self.assertAlmostEqual(fin["motions"][a]["CY"][part], flat["motions"][b]["CN"][part], places=10)
@@ -1510,15 +1517,37 @@ class Cli(unittest.TestCase):
         self.assertAlmostEqual(row["Cnr_minus_Cnbetadot"] / row["Cmq_plus_Cmalphadot"], 1, delta=2e-3)
         self.assertAlmostEqual(row["CYr_minus_CYbetadot"] / row["CNq_plus_CNalphadot"], 1, delta=2e-3)
         self.assertLess(abs(row["Cl_p"]), 1e-3 * abs(row["Cmq_plus_Cmalphadot"]))
+        # Static, the same symmetry: CY_beta = -CN_alpha, Cn_beta = -Cm_alpha (measured 2e-4), no Cl_beta.
+        self.assertAlmostEqual(row["CY_beta"] / -row["CN_alpha"], 1, delta=1e-3)
+        self.assertAlmostEqual(row["Cn_beta"] / -row["Cm_alpha"], 1, delta=1e-3)
+        self.assertLess(abs(row["Cl_beta"]), 1e-9)
         with tempfile.TemporaryDirectory() as d:  # the columns of /derivatives
             import h5py
             self.assertEqual(run("run", name, "--out", f"{d}/r.h5", "--quiet").returncode, 0)
             with h5py.File(f"{d}/r.h5") as f:
-                for key in ("Cl_p", "Cnr_minus_Cnbetadot", "CYr_minus_CYbetadot"):
+                for key in ("Cl_p", "Cnr_minus_Cnbetadot", "CYr_minus_CYbetadot", "CY_beta", "Cn_beta"):
                     self.assertAlmostEqual(f["derivatives"][key][0], row[key], places=12)
         for key in ("CN", "CY", "Cm", "Cn"):
             self.assertLess(abs(complex(c0["motions"]["roll"][key]["re"], c0["motions"]["roll"][key]["im"])), 1e-9)
         self.assertAlmostEqual(c4["motions"]["roll"]["CY"]["re"] / -c4["CN"], 1, delta=1e-3)
+
+    def test_a_thick_wings_derivatives_are_those_of_its_corrected_loads(self):
+        # With model = "unified" a thick section's sides turn by its slopes at alpha = 0, where the
+        # correction changes the lift slope: the derivatives row and the motions are the exact
+        # linearization of the corrected steady loads (surface_cases.cpp, Linearize), so they equal
+        # the cases' central difference (to its O(h^2)) and the in-phase pitch at small k (to O(k^2)).
+        j = self.surface_json(span=2, mach=5, alpha="[-0.05, 0.05]",
+                              extra='airfoil = "double-wedge"\nthickness_ratio = 0.08\n', method="k = 0.1\n")
+        lo, hi = [c for c in j["cases"] if c["k"] == 0.1]
+        h = math.radians(0.1)
+        row = [d for d in j["derivatives"] if d["k"] == 0.1][0]
+        for key, coefficient in (("CN_alpha", "CN"), ("Cm_alpha", "Cm")):
+            self.assertAlmostEqual(row[key] / ((hi[coefficient] - lo[coefficient]) / h), 1, delta=1e-5)
+        self.assertAlmostEqual(hi["motions"]["pitch"]["CN"]["re"] / row["CN_alpha"], 1, delta=1e-3)
+        # The correction is there: the thick section's lift slope is 8 % above linear theory's (M 5).
+        linear = self.surface_json(span=2, mach=5, alpha=0, extra='airfoil = "double-wedge"\nthickness_ratio = 0.08\n',
+                                   method='[method]\nmodel = "linear"\n')["derivatives"][0]
+        self.assertGreater(row["CN_alpha"] / linear["CN_alpha"], 1.05)
 
     def test_a_thick_wing_has_wave_drag_and_no_lift_at_zero_incidence(self):
         # Double wedge, 5 % thick, aspect ratio 2 at M 2: linear theory's wave drag is the

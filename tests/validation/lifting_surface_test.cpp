@@ -298,6 +298,18 @@ TEST(LiftingSurface, SweptEdgeCorrectionIsTheExactSweptPlate) {
                      (alpha - h) * corrected_at(alpha - h, CorrectionKind::kPressure)) /
                     (2 * h);
   EXPECT_NEAR(corrected_at(alpha, CorrectionKind::kSlope) / fd, 1, 1e-5);
+  // dR/dθ of each side (the linearization the jobs use) against the ratios' own central difference
+  // (the upper side turns by −a).
+  const std::size_t c = m.surface.size() / 2;
+  auto ratios = [&](double a, CorrectionKind kind) {
+    return ExactSurfaceRatios(wing, m, mach, 1.4, std::vector<double>(m.surface.size(), a), zero, kind);
+  };
+  const SideRatios up = ratios(alpha + h, CorrectionKind::kPressure),
+                   down = ratios(alpha - h, CorrectionKind::kPressure),
+                   d = ratios(alpha, CorrectionKind::kPressureDerivative);
+  EXPECT_NEAR(d.lower[c] / ((up.lower[c] - down.lower[c]) / (2 * h)), 1, 1e-5);
+  EXPECT_NEAR(d.upper[c] / (-(up.upper[c] - down.upper[c]) / (2 * h)), 1, 1e-5);
+  EXPECT_GT(d.lower[c], 0);  // the compression side's ratio grows with its angle
 }
 
 TEST(LiftingSurface, RefusesWhatItDoesNotModel) {

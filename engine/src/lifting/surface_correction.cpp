@@ -14,8 +14,8 @@ SideRatios ExactSurfaceRatios(const Planform& p, const LiftingSurfaceMesh& mesh,
   SideRatios out;
   out.lower.assign(mesh.surface.size(), 1.0);
   out.upper.assign(mesh.surface.size(), 1.0);
-  // The slope's central difference steps 1e-5 rad past the angle: keep clear of the detachment.
-  const double margin = kind == CorrectionKind::kSlope ? 1e-4 : 0.0;
+  // The slopes' central differences step 1e-5 rad past the angle: keep clear of the detachment.
+  const double margin = kind == CorrectionKind::kPressure ? 0.0 : 1e-4;
   for (std::size_t i = 0; i < mesh.surface.size(); ++i) {
     const StripQuad& q = mesh.surface[i];
     const double tan_sweep = p.LeadingEdgeTan(0.5 * (q.y0 + q.y1));
@@ -23,6 +23,13 @@ SideRatios ExactSurfaceRatios(const Planform& p, const LiftingSurfaceMesh& mesh,
     const bool swept = mach * cos_sweep > 1;  // a supersonic leading edge: the normal-plane flow
     const double m_plane = swept ? mach * cos_sweep : mach;
     const double limit = MaxWedgeDeflection(m_plane, gamma) - margin;
+    // Linear theory's normal-plane angle is θ / cos Λ, the exact one t: the ratio is the exact
+    // pressure at t over the linear one at θ / cos Λ (for the slopes with dt/dθ), which makes the
+    // corrected swept two-dimensional pressure the exact one.
+    auto pressure_ratio = [&](double theta, double t) {
+      if (!swept) return WedgePressureRatio(m_plane, t, gamma);
+      return theta == 0 ? 1.0 : WedgePressureRatio(m_plane, t, gamma) * t * cos_sweep / theta;
+    };
     auto ratio = [&](double theta) {
       const double t = swept ? std::atan(std::tan(theta) / cos_sweep) : theta;
       if (t >= limit) {
@@ -30,16 +37,15 @@ SideRatios ExactSurfaceRatios(const Planform& p, const LiftingSurfaceMesh& mesh,
           out.detached_angle_deg = t * 180 / std::numbers::pi;
           out.detached_mach = m_plane;
         }
-        return 1.0;
+        return kind == CorrectionKind::kPressureDerivative ? 0.0 : 1.0;
       }
-      if (!swept)
-        return kind == CorrectionKind::kPressure ? WedgePressureRatio(m_plane, t, gamma)
-                                                 : WedgeSlopeRatio(m_plane, t, gamma);
-      // Linear theory's normal-plane angle is θ / cos Λ, the exact one t: the ratio is the exact
-      // pressure at t over the linear one at θ / cos Λ (for the slopes with dt/dθ), which makes the
-      // corrected swept two-dimensional pressure the exact one.
-      if (kind == CorrectionKind::kPressure)
-        return theta == 0 ? 1.0 : WedgePressureRatio(m_plane, t, gamma) * t * cos_sweep / theta;
+      if (kind == CorrectionKind::kPressure) return pressure_ratio(theta, t);
+      if (kind == CorrectionKind::kPressureDerivative) {
+        const double h = 1e-5;
+        auto at = [&](double th) { return pressure_ratio(th, swept ? std::atan(std::tan(th) / cos_sweep) : th); };
+        return (at(theta + h) - at(theta - h)) / (2 * h);
+      }
+      if (!swept) return WedgeSlopeRatio(m_plane, t, gamma);
       const double tan2 = std::tan(theta) * std::tan(theta);
       const double dt_dtheta = (1 + tan2) / cos_sweep / (1 + tan2 / (cos_sweep * cos_sweep));
       return WedgeSlopeRatio(m_plane, t, gamma) * cos_sweep * dt_dtheta;

@@ -72,6 +72,12 @@ struct DerivativeRow {
   std::string status = "ok";
   std::string message;
   double CN_alpha = 0, Cm_alpha = 0, xcp = 0;
+  // Per radian of sideslip at zero incidence (full bodies and lifting surfaces; a half body holds
+  // no antisymmetric flow).
+  struct Sideslip {
+    double CY_beta = 0, Cn_beta = 0, Cl_beta = 0;
+  };
+  std::optional<Sideslip> sideslip;
   std::vector<std::pair<std::string, double>> body;  // the swept [body] parameters of this row
   // Dynamic derivatives from pitch and plunge about the pivot at this k (k = 0: the k -> 0 limit,
   // evaluated at k_eval), at alpha = beta = 0; rates per q L_ref/V (or per q L_ref/2V, see

@@ -119,6 +119,11 @@ class PanelAnalysis {
   friend class MachPoint;
 };
 
+// Per radian of sideslip β at zero incidence, about the moment centre.
+struct SideslipDerivatives {
+  double CY_beta = 0, Cn_beta = 0, Cl_beta = 0;
+};
+
 // One (α, β) at a Mach number.
 struct SteadyCase {
   SteadySurfaceFlow flow;  // Cp with the base pressure applied
@@ -190,6 +195,8 @@ class MachPoint {
   double CN_alpha() const { return CN_alpha_; }
   double Cm_alpha() const { return Cm_alpha_; }
   double xcp() const { return xcp_; }
+  // Full bodies: per radian of β at zero incidence (empty on a half body).
+  const std::optional<SideslipDerivatives>& sideslip() const { return sideslip_; }
   const SteadyLinearModel& model() const { return *model_; }
   const SteadySurfaceFlow& zero_incidence() const { return f0_; }
 
@@ -227,6 +234,7 @@ class MachPoint {
   std::unique_ptr<const Panels> displaced_body_, displaced_model_;
   SteadySurfaceFlow f0_;
   double CN_alpha_ = 0, Cm_alpha_ = 0, xcp_ = 0;
+  std::optional<SideslipDerivatives> sideslip_;
   double edge_total_pressure_ = 1;  // p0_e/p0∞ of the surface streamlines, with a flight condition
   double base_cp_ = 0;              // on the component "base" when the spec loads it
 };

@@ -13,9 +13,12 @@
 
 namespace hypan::engine {
 
-// kPressure: the ratio of the pressures (the steady correction); kSlope: of their slopes dCp/dθ
-// (a small harmonic change about the mean state).
-enum class CorrectionKind { kPressure, kSlope };
+// kPressure: the ratio R of the pressures (the steady correction); kSlope: of their slopes dCp/dθ
+// (a small change about the mean state in two dimensions); kPressureDerivative: dR/dθ at the
+// side's own angle θ (0 where the side is beyond its shock's detachment), so that a change δθ of
+// a side whose linear pressure is P changes the corrected one by R δP + (dR/dθ) P δθ — the
+// corrected pressure's exact linearization, also where P is three-dimensional.
+enum class CorrectionKind { kPressure, kSlope, kPressureDerivative };
 
 struct SideRatios {
   std::vector<double> lower, upper;  // per surface quad
