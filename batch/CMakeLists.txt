@@ -3,6 +3,7 @@ add_library(hypan_batch STATIC
   src/job.cpp
   src/cone_cases.cpp
   src/surface_cases.cpp
+  src/flight_condition.cpp
   src/panel_cases.cpp
   src/job_runner.cpp
   src/report.cpp

@@ -51,12 +51,14 @@ add_library(hypan_engine STATIC
   src/hypersonic/method_defaults.cpp
   src/viscous/skin_friction.cpp
   src/viscous/surface_friction.cpp
+  src/viscous/boundary_layer_model.cpp
   src/viscous/base_pressure.cpp
   src/viscous/displacement_body.cpp
   src/viscous/vertex_graph.cpp
   src/lifting/planar_lifting_surface.cpp
   src/lifting/flat_plate.cpp
   src/lifting/surface_correction.cpp
+  src/lifting/lifting_surface_friction.cpp
   src/panel_analysis.cpp
 )
 add_library(hypan::engine ALIAS hypan_engine)

@@ -601,13 +601,10 @@ void ParseSurfaces(const Reader& r, const toml::table& root, JobPurpose purpose,
     r.Fail(root["motion"]["modes"].node()->source(),
            "mode files on isolated lifting surfaces are not built yet: rigid motions (pitch, plunge, yaw, side, "
            "roll)");
-  if (job.body.kind == "none" && (job.flow.flight.Viscous() || !job.flow.case_flight_key.empty())) {
-    const toml::node* where = root["flow"]["reynolds_number"].node();
-    if (!where) where = root["flow"]["altitude_m"].node();
-    r.Fail(where ? where->source() : tables->source(),
-           "skin friction on lifting surfaces is not built yet: leave the flight condition out for [body] kind = "
-           "\"none\"");
-  }
+  if (job.body.kind == "none" && job.method.displacement != "none")
+    r.Fail(root["method"]["displacement"].node()->source(),
+           "the boundary layer's displacement on lifting surfaces is not built yet (their skin friction is): "
+           "leave displacement out for [body] kind = \"none\"");
 }
 
 }  // namespace

@@ -15,9 +15,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "hypan/batch/flight_condition.h"
 #include "hypan/batch/mesh_output.h"
 #include "hypan/engine/core/errors.h"
-#include "hypan/engine/gas/standard_atmosphere.h"
 #include "hypan/engine/geometry/bodies.h"
 #include "hypan/engine/geometry/panels.h"
 #include "hypan/engine/hypersonic/blunt_faces.h"
@@ -132,23 +132,7 @@ engine::AnalysisSpec SpecOf(const Job& job, const engine::Panels& panels,
   if (base == BasePressure::kCorrelation) spec.base = engine::AnalysisSpec::Base::kCorrelation;
   spec.base_cp = m.base_cp;
   if (m.displacement == "effective-body") spec.displacement = engine::AnalysisSpec::Displacement::kEffectiveBody;
-  if (const FlightSpec& f = job.flow.flight; f.Viscous()) {
-    engine::FlightCondition c;
-    if (f.altitude_m) {
-      const engine::AtmosphereState a = engine::StandardAtmosphere(*f.altitude_m);
-      c.reynolds_per_mach = a.density_kg_m3 * a.speed_of_sound_m_s * *f.reference_length_m / a.viscosity_pa_s;
-      c.temperature_k = a.temperature_k;
-    } else {
-      c.reynolds_number = *f.reynolds_number;
-      c.temperature_k = f.temperature_k.value_or(kDefaultTemperatureK);
-    }
-    c.wall_temperature_ratio = f.wall_temperature_ratio;
-    c.transition = f.transition == "laminar"    ? engine::FlightCondition::Transition::kLaminar
-                   : f.transition == "reynolds" ? engine::FlightCondition::Transition::kReynolds
-                                                : engine::FlightCondition::Transition::kTurbulent;
-    c.transition_reynolds = f.transition_reynolds;
-    spec.flight = c;
-  }
+  if (job.flow.flight.Viscous()) spec.flight = FlightConditionOf(job.flow.flight);
   // The bent nose's hinge moment: the nose about the y-parallel axis through the hinge station.
   if (job.body.kind == "bent-nose") {
     spec.hinged_component = panels.ComponentIndex("nose");
@@ -277,14 +261,13 @@ std::optional<engine::HarmonicPoint> StartHarmonic(PanelRun& run, const engine::
   const auto start = std::chrono::steady_clock::now();
   try {
     engine::HarmonicPoint h = point.Harmonic(k);
+    const double rf = run.job.motion.rate_factor;
     if (const auto& pd = h.dynamic()) {
-      const double rf = run.job.motion.rate_factor;
       d.dynamic =
           DerivativeRow::Dynamic{h.k_eval(),           rf * pd->CNq_plus_CNalphadot, rf * pd->Cmq_plus_Cmalphadot,
                                  rf * pd->CN_alphadot, rf * pd->Cm_alphadot,         rf * pd->CN_q,
                                  rf * pd->Cm_q};
     }
-    const double rf = run.job.motion.rate_factor;
     auto damping = [&](const engine::RateDamping& r) {
       return DerivativeRow::Damping{rf * r.CY, rf * r.Cn, rf * r.Cl};
     };

@@ -4,14 +4,17 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 #include <Eigen/Core>
 
+#include "hypan/batch/flight_condition.h"
 #include "hypan/engine/core/errors.h"
 #include "hypan/engine/core/flow_axes.h"
+#include "hypan/engine/lifting/lifting_surface_friction.h"
 #include "hypan/engine/lifting/planar_lifting_surface.h"
 #include "hypan/engine/lifting/surface_correction.h"
 #include "hypan/engine/panel/loads.h"
@@ -61,12 +64,13 @@ struct SurfaceLoads {
 };
 
 // Body-axis loads about the reference of per-quad force coefficients: `normal` (Cp_lower −
-// Cp_upper) along the surface's normal and `axial` ((Cp_upper + Cp_lower) h', the sections' slopes
-// facing the stream) along x̂. A deflected surface's normal is n cos δ + x̂ sin δ in its own sense
-// (±n): its normal force also pushes aft.
+// Cp_upper) along the surface's normal, `axial` ((Cp_upper + Cp_lower) h', the sections' slopes
+// facing the stream) along x̂, and `chord_force` (a force on q∞, the skin friction of both sides)
+// along the chord. A deflected surface's normal is n cos δ + x̂ sin δ in its own sense (±n): its
+// normal force also pushes aft; its chord turns to x̂ cos δ − (±n) sin δ.
 SurfaceLoads Integrate(const SurfacePlane& p, const SurfaceSpec& s, const engine::LiftingSurfaceMesh& m,
                        const std::vector<double>& normal, const std::vector<double>& axial,
-                       const engine::LoadReference& ref) {
+                       const engine::LoadReference& ref, const std::vector<double>& chord_force = {}) {
   SurfaceLoads out;
   out.per_surface.resize(s.count);
   out.hinge.assign(s.count, 0.0);
@@ -78,8 +82,11 @@ SurfaceLoads Integrate(const SurfacePlane& p, const SurfaceSpec& s, const engine
     const double f = normal[i] * q.Area();
     const double x = q.CentroidX();
     const Eigen::Vector3d r = Eigen::Vector3d(x, 0, 0) + q.CentroidY() * p.span_dir;
-    const double fx = f * OwnSign(k) * std::sin(delta) + (axial.empty() ? 0.0 : axial[i] * q.Area());
-    const Eigen::Vector3d fv = f * std::cos(delta) * p.normal + fx * Eigen::Vector3d::UnitX();
+    const double fc = chord_force.empty() ? 0.0 : chord_force[i];
+    const double fx =
+        f * OwnSign(k) * std::sin(delta) + (axial.empty() ? 0.0 : axial[i] * q.Area()) + fc * std::cos(delta);
+    const Eigen::Vector3d fv =
+        (f * std::cos(delta) - fc * OwnSign(k) * std::sin(delta)) * p.normal + fx * Eigen::Vector3d::UnitX();
     force[k] += fv;
     moment[k] += (r - ref.moment_center).cross(fv);
     // About the span axis through hinge_x: the in-plane axial force has no arm.
@@ -248,6 +255,7 @@ struct SurfaceRun {
   engine::LoadReference ref;
   bool corrected;  // model = "unified": the exact surface pressures' correction
   double delta;    // deflection [rad]
+  std::optional<engine::FlightCondition> flight;  // [flow]'s, for the skin friction
 };
 
 // Each surface quad's incidence along the plane's normal: the free stream's and its surface's
@@ -345,19 +353,42 @@ void SteadyLoads(const SurfaceRun& run, const MachSolution& ms, double mach, con
           "its shock's detachment: linear theory there, without the hypersonic correction",
           ratios.detached_angle_deg, ratios.detached_mach);
   }
+  std::vector<double> cp_lower(normal.size()), cp_upper(normal.size());
   for (std::size_t i = 0; i < normal.size(); ++i) {
     const double lift = a_free * ms.unit[i] + a_deflection * ms.deflection[i];
-    const double lower = ratios.lower[i] * (ms.thickness_cp[i] + 0.5 * lift);
-    const double upper = ratios.upper[i] * (ms.thickness_cp[i] - 0.5 * lift);
-    normal[i] = lower - upper;
-    axial[i] = (lower + upper) * ms.slope[i];
+    cp_lower[i] = ratios.lower[i] * (ms.thickness_cp[i] + 0.5 * lift);
+    cp_upper[i] = ratios.upper[i] * (ms.thickness_cp[i] - 0.5 * lift);
+    normal[i] = cp_lower[i] - cp_upper[i];
+    axial[i] = (cp_lower[i] + cp_upper[i]) * ms.slope[i];
   }
-  const SurfaceLoads loads = Integrate(run.plane, run.s, ms.mesh, normal, axial, run.ref);
+  std::vector<double> friction;
+  double ca_friction = 0;
+  if (run.flight) {  // each side a plate from its leading edge, turned by h' ± a (lifting_surface_friction.h)
+    engine::FlightCondition flight = *run.flight;
+    if (flight.reynolds_per_mach > 0) flight.reynolds_number = flight.reynolds_per_mach * mach;
+    if (!(flight.reynolds_number >= engine::kMinBoundaryLayerReynolds))
+      throw engine::InputError("reynolds_number",
+                               fmt::format("Reynolds number {:.4g} on the reference length at M {}: below {:g}, the "
+                                           "boundary layer is not thin",
+                                           flight.reynolds_number, mach, engine::kMinBoundaryLayerReynolds));
+    std::vector<double> theta_lower(normal.size()), theta_upper(normal.size());
+    for (std::size_t i = 0; i < normal.size(); ++i)
+      theta_lower[i] = ms.slope[i] + incidence[i], theta_upper[i] = ms.slope[i] - incidence[i];
+    const engine::SideFriction f =
+        engine::LiftingSurfaceFriction(run.plane.planform, ms.mesh, cp_lower, cp_upper, theta_lower, theta_upper,
+                                       flight, mach, run.job.flow.gamma, run.ref.length);
+    friction.resize(normal.size());
+    for (std::size_t i = 0; i < normal.size(); ++i) friction[i] = f.lower[i] + f.upper[i];
+    const std::vector<double> none(normal.size(), 0.0);
+    ca_friction = Integrate(run.plane, run.s, ms.mesh, none, {}, run.ref, friction).total.CA;
+  }
+  const SurfaceLoads loads = Integrate(run.plane, run.s, ms.mesh, normal, axial, run.ref, friction);
   engine::BodyLoads l = loads.total;
   engine::AddWindAxisLoads(l, alpha, beta);
   r.CN = l.CN, r.CA = l.CA, r.CY = l.CY, r.CL = l.CL, r.CD = l.CD;
   r.Cm = l.Cm, r.Cn = l.Cn, r.Cl = l.Cl;
-  r.CA_pressure = l.CA;
+  r.CA_friction = ca_friction;
+  r.CA_pressure = l.CA - ca_friction;
   r.xcp = std::abs(l.CN) > 1e-9 ? run.ref.moment_center.x() / run.ref.length - l.Cm / l.CN : xcp_row;
   for (int c = 0; c < run.s.count; ++c) {
     const engine::BodyLoads& lc = loads.per_surface[c];
@@ -407,7 +438,8 @@ RunResult RunSurfaceJob(const Job& job) {
   ref.area = job.reference.area.value_or(s.count * s.Area());
   ref.length = job.reference.length.value_or(s.MeanAerodynamicChord());
   ref.moment_center = {job.reference.moment_center[0], job.reference.moment_center[1], job.reference.moment_center[2]};
-  const SurfaceRun run{job, s, MakePlane(s), ref, job.method.model == "unified", s.deflection_deg * kDeg};
+  SurfaceRun run{job, s, MakePlane(s), ref, job.method.model == "unified", s.deflection_deg * kDeg, std::nullopt};
+  if (job.flow.flight.Viscous()) run.flight = FlightConditionOf(job.flow.flight);
   RunResult out;
   out.reference_area = ref.area;
   out.reference_length = ref.length;
@@ -436,6 +468,14 @@ RunResult RunSurfaceJob(const Job& job) {
           if (!motions.empty()) MotionLoads(run, ms, motions, mach, incidence, a_free, a_deflection, r);
           if (r.message.empty() && std::abs(a_free) + std::abs(a_deflection) > std::sin(15 * kDeg))
             r.message = "incidence beyond 15 deg: thin-surface theory without leading-edge separation";
+          // The wind along the span skews the planform against it; the Mach cones follow x here.
+          const double skew = v.dot(run.plane.span_dir);
+          if (std::abs(skew) > 1e-9 && std::abs(a_free) + std::abs(a_deflection) > 1e-12)
+            r.message += fmt::format(
+                "{}the wind along the span ({:.2f} deg) skews the planform against it, which is not modelled (the "
+                "Mach cones follow the body axis): the rolling moment of a swept surface in sideslip, of the order "
+                "of the incidence times the skew, is missing",
+                r.message.empty() ? "" : "; ", std::asin(std::min(std::abs(skew), 1.0)) / kDeg);
         } catch (const engine::Error& e) {
           r.status = "failed";
           r.message = e.what();

@@ -239,8 +239,12 @@ MachPoint::MachPoint(const PanelAnalysis& analysis, double mach)
   Cm_alpha_ = la.Cm;
   xcp_ = ref.moment_center.x() / ref.length - la.Cm / la.CN;
   if (!analysis.body().mirror_y) {  // a half body holds no antisymmetric flow
-    const BodyLoads lb = derivative(false);
-    sideslip_ = SideslipDerivatives{lb.CY, lb.Cn, lb.Cl};
+    try {
+      const BodyLoads lb = derivative(false);
+      sideslip_ = SideslipDerivatives{lb.CY, lb.Cn, lb.Cl};
+    } catch (const CaseError& e) {  // a wind-axis model turned by β the body cannot take: no row entry
+      warning_ += fmt::format("{}no sideslip derivatives: {}", warning_.empty() ? "" : "; ", e.what());
+    }
   }
 }
 

@@ -1549,6 +1549,44 @@ class Cli(unittest.TestCase):
                                    method='[method]\nmodel = "linear"\n')["derivatives"][0]
         self.assertGreater(row["CN_alpha"] / linear["CN_alpha"], 1.05)
 
+    def test_a_loaded_surface_in_sideslip_says_what_the_skew_leaves_out(self):
+        # The Mach cones follow the body axis: the skew of a lifting planform against a wind with a
+        # component along its span (the rolling moment of sweep in sideslip) is said, not computed.
+        j = self.surface_json(alpha="[0, 4]\nbeta_deg = [0, 3]", extra="sweep_deg = 45\n")
+        said = {(c["alpha_deg"], c["beta_deg"]): c["message"] for c in j["cases"]}
+        self.assertIn("wind along the span (3.00 deg) skews the planform", said[(4, 3)])
+        for key in ((0, 0), (0, 3), (4, 0)):  # unloaded, or no skew
+            self.assertNotIn("skews", said[key])
+
+    def test_a_flat_wing_in_a_flight_condition_has_the_plates_skin_friction(self):
+        # Rectangle A = 2 (chord 1 = L_ref), alpha 0, laminar, adiabatic wall, Re 1e6 on the chord: each
+        # side is the flat plate at the free-stream state, whose mean Cf over the chord is
+        # 1.328 sqrt(C*/Re), C* = (T_e/T*) mu*/mu_e at the reference temperature
+        # T* = T_e (0.45 + 0.55 T_w/T_e + 0.16 r (g-1)/2 M^2) (Meador & Smart 2005), r = Pr^(1/2),
+        # Sutherland's law: CA_friction = 2 sides x Cf_mean (the planform is S_ref). A consistency
+        # check of the integration over both sides (the formula is the engine's, coded again here; the
+        # laws themselves are checked against published references in skin_friction_test.cpp).
+        flight = "reynolds_number = 1e6\ntransition = \"laminar\"\n"
+        j = self.surface_json(mach="[2, 6]", alpha="[0, 4]", method=flight)
+        te, g, r = 216.65, 1.4, math.sqrt(0.72)
+        mu = lambda t: t ** 1.5 / (t + 110.4)
+        for c in j["cases"]:
+            self.assertEqual(c["status"], "ok", c["message"])
+            self.assertAlmostEqual(c["CA"], c["CA_pressure"] + c["CA_friction"], places=12)
+            self.assertGreater(c["CA_friction"], 0)
+            if c["alpha_deg"] != 0:
+                continue
+            m = c["mach"]
+            tw = te * (1 + r * (g - 1) / 2 * m * m)
+            ts = te * (0.45 + 0.55 * tw / te + 0.16 * r * (g - 1) / 2 * m * m)
+            cf = 1.328 * math.sqrt(te / ts * mu(ts) / mu(te) / 1e6)
+            self.assertAlmostEqual(c["CA_friction"] / (2 * cf), 1, delta=1e-9)
+            self.assertAlmostEqual(c["CA_pressure"], 0, places=12)
+        # A turbulent layer at Re 1e7 drags more than a laminar one there.
+        lam = self.surface_json(mach=2, alpha=0, method="reynolds_number = 1e7\ntransition = \"laminar\"\n")
+        turb = self.surface_json(mach=2, alpha=0, method="reynolds_number = 1e7\n")
+        self.assertGreater(turb["cases"][0]["CA_friction"], 3 * lam["cases"][0]["CA_friction"])
+
     def test_a_thick_wing_has_wave_drag_and_no_lift_at_zero_incidence(self):
         # Double wedge, 5 % thick, aspect ratio 2 at M 2: linear theory's wave drag is the
         # two-dimensional 4 tau^2 / B (the tip cones' changes cancel in it for this section:
@@ -1628,7 +1666,7 @@ class Cli(unittest.TestCase):
                 (base + 'thickness_ratio = 0.05\n' + flow, "needs a section"),
                 (base + flow + 'k = 0.1\n[motion]\nmodes = [{ name = "m1", file = "'
                  + (SOURCE / "README.md").as_posix() + '" }]\n', "mode files"),
-                (base + flow + 'reynolds_number = 1e6\n', "skin friction"),
+                (base + flow + '[method]\ndisplacement = "effective-body"\n', "displacement"),
                 (base + 'root_chord = 2\n' + flow, "root_chord"),
                 (base + 'chordwise_panels = 500\n' + flow, "chordwise_panels"),
                 (base + 'spam = 1\n' + flow, "did you mean 'span'"),

@@ -8,6 +8,7 @@
 
 #include "hypan/engine/core/errors.h"
 #include "hypan/engine/lifting/flat_plate.h"
+#include "hypan/engine/lifting/lifting_surface_friction.h"
 
 namespace hypan::engine {
 namespace {
@@ -50,6 +51,21 @@ TEST(FlatPlate, SlopeRatioIsTheDerivativeOfTheExactPressure) {
 TEST(FlatPlate, DetachedShockIsACaseError) {
   EXPECT_THROW(ShockExpansionPlateLift(1.2, 5 * kDeg, 1.4), CaseError);  // detaches beyond 3.94°
   EXPECT_NO_THROW(ShockExpansionPlateLift(1.2, 3.5 * kDeg, 1.4));
+}
+
+// The total pressure behind a leading edge turned by θ (the skin friction's edge entropy): the
+// weak oblique shock's p02/p01 at the normal Mach number M sin β, independently (scipy: brentq on
+// the θ-β-M relation, then the normal-shock ratio; β = 39.3139° at M 2, 10°, NACA Report 1135's
+// chart 39.31°); isentropic for an expansion; the normal shock's beyond detachment.
+TEST(FlatPlate, LeadingEdgeTotalPressureAgainstAnIndependentEvaluation) {
+  struct Case {
+    double mach, theta_deg, ratio;
+  };
+  for (const Case& c : {Case{2, 10, 0.984644023}, Case{6, 8, 0.885287737}, Case{20, 5, 0.501354392}})
+    EXPECT_NEAR(LeadingEdgeTotalPressureRatio(c.mach, c.theta_deg * kDeg, 1.4) / c.ratio, 1, 1e-7) << c.mach;
+  EXPECT_EQ(LeadingEdgeTotalPressureRatio(3, -5 * kDeg, 1.4), 1);
+  EXPECT_EQ(LeadingEdgeTotalPressureRatio(3, 0, 1.4), 1);
+  EXPECT_NEAR(LeadingEdgeTotalPressureRatio(1.2, 10 * kDeg, 1.4), 0.992798398, 1e-8);  // detached: normal shock
 }
 
 }  // namespace

@@ -14,6 +14,7 @@
 #include "hypan/engine/gas/perfect_gas.h"
 #include "hypan/engine/gas/taylor_maccoll.h"
 #include "hypan/engine/geometry/planar_quads.h"
+#include "hypan/engine/viscous/boundary_layer_model.h"
 #include "hypan/engine/viscous/skin_friction.h"
 #include "vertex_graph.h"
 
@@ -91,61 +92,6 @@ RunningLengths SurfaceRunningLengths(const Panels& panels) {
 
 namespace {
 
-void CheckFlight(const FlightCondition& flight) {
-  if (!(flight.reynolds_number > 0) || !std::isfinite(flight.reynolds_number))
-    throw InputError("reynolds_number", fmt::format("Reynolds number {} (must be > 0)", flight.reynolds_number));
-  if (!(flight.temperature_k > 0) || !std::isfinite(flight.temperature_k))
-    throw InputError("temperature_k", fmt::format("free-stream temperature {} K (must be > 0)", flight.temperature_k));
-  if (!(flight.wall_temperature_ratio > 0) || !std::isfinite(flight.wall_temperature_ratio))
-    throw InputError("wall_temperature_ratio",
-                     fmt::format("wall temperature ratio {} (must be > 0)", flight.wall_temperature_ratio));
-}
-
-// The boundary layer at one point of the surface from its Cp and running lengths.
-struct LocalLayer {
-  BoundaryLayer layer = BoundaryLayer::kLaminar;
-  BoundaryLayerEdge edge;
-  double re_x = 0, x_eff = 0, pe = 0;  // pe: p_e / p∞
-};
-
-class LayerModel {
- public:
-  LayerModel(const FlightCondition& flight, double mach, double gamma, double edge_total_pressure,
-             double reference_length)
-      : flight_(flight),
-        mach_(mach),
-        gamma_(gamma),
-        p0e_(edge_total_pressure / IsentropicPressureRatio(mach, gamma)),  // p0_e / p∞
-        re_unit_(flight.reynolds_number / reference_length) {}             // per length unit
-
-  // Empty at a stagnation point or the start of the layer (no shear).
-  std::optional<LocalLayer> At(double cp, double s, double x_laminar, double x_turbulent) const {
-    const double m2 = mach_ * mach_, h = 0.5 * (gamma_ - 1);
-    LocalLayer l;
-    l.pe = std::max(1 + 0.5 * gamma_ * m2 * cp, 1e-12);
-    const double me = MachFromIsentropicPressureRatio(l.pe / p0e_, gamma_);
-    if (!(me > 0)) return std::nullopt;
-    const double te = (1 + h * m2) / (1 + h * me * me);                 // T_e / T∞, total enthalpy kept
-    const double mass_flux = l.pe / te * (me / mach_) * std::sqrt(te);  // ρ_e u_e / (ρ∞ u∞)
-    const double re_factor = re_unit_ * mass_flux / SutherlandRatio(te * flight_.temperature_k, flight_.temperature_k);
-    const bool turbulent =
-        flight_.transition == FlightCondition::Transition::kTurbulent ||
-        (flight_.transition == FlightCondition::Transition::kReynolds && re_factor * s >= flight_.transition_reynolds);
-    l.layer = turbulent ? BoundaryLayer::kTurbulent : BoundaryLayer::kLaminar;
-    l.x_eff = turbulent ? x_turbulent : x_laminar;
-    l.re_x = re_factor * l.x_eff;
-    if (!(l.re_x > 0)) return std::nullopt;
-    l.edge = {me, te * flight_.temperature_k,
-              flight_.wall_temperature_ratio * AdiabaticWallRatio(l.layer, me, gamma_) * te * flight_.temperature_k,
-              gamma_};
-    return l;
-  }
-
- private:
-  const FlightCondition& flight_;
-  double mach_, gamma_, p0e_, re_unit_;
-};
-
 double DisplacementOf(const LocalLayer& l) {
   return ShapeFactor(l.layer, l.edge) * FlatPlateMomentumThickness(l.layer, l.edge, l.re_x) * l.x_eff;
 }
@@ -157,7 +103,7 @@ SurfaceFriction ComputeSurfaceFriction(const Panels& p, std::span<const double> 
                                        double edge_total_pressure, const Eigen::Vector3d& flow,
                                        const std::vector<bool>& wetted, double reference_length,
                                        std::span<const Eigen::Vector3d> panel_flow) {
-  CheckFlight(flight);
+  CheckFlightCondition(flight);
   if (!panel_flow.empty() && panel_flow.size() != p.count)
     throw InputError("flow", fmt::format("{} flow directions for {} panels", panel_flow.size(), p.count));
   if (cp.size() != p.count || lengths.s.size() != p.count)
@@ -170,7 +116,7 @@ SurfaceFriction ComputeSurfaceFriction(const Panels& p, std::span<const double> 
   f.edge_mach.assign(p.count, 0.0);
   f.reynolds.assign(p.count, 0.0);
   f.displacement.assign(p.count, 0.0);
-  const LayerModel model(flight, mach, gamma, edge_total_pressure, reference_length);
+  const BoundaryLayerModel model(flight, mach, gamma, edge_total_pressure, reference_length);
   const Eigen::Vector3d v = flow.normalized();
   for (std::size_t i = 0; i < p.count; ++i) {
     if (!wetted[static_cast<std::size_t>(p.component[i])]) continue;
@@ -201,7 +147,7 @@ std::vector<double> VertexDisplacementThickness(const Panels& p, std::span<const
                                                 const RunningLengths& lengths, const FlightCondition& flight,
                                                 double mach, double gamma, double edge_total_pressure,
                                                 const std::vector<bool>& wetted, double reference_length) {
-  CheckFlight(flight);
+  CheckFlightCondition(flight);
   const VertexGraph g = BuildVertexGraph(p);
   const std::size_t n = g.points.size();
   if (cp.size() != p.count || lengths.vertex_s.size() != n)
@@ -221,7 +167,7 @@ std::vector<double> VertexDisplacementThickness(const Panels& p, std::span<const
       weight[g.corners[i][k]] += angle;
     }
   }
-  const LayerModel model(flight, mach, gamma, edge_total_pressure, reference_length);
+  const BoundaryLayerModel model(flight, mach, gamma, edge_total_pressure, reference_length);
   for (std::size_t v = 0; v < n; ++v) {
     if (!(weight[v] > 0) || !std::isfinite(lengths.vertex_s[v])) continue;
     const std::optional<LocalLayer> l =
