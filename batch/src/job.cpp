@@ -18,6 +18,7 @@
 #include "hypan/engine/gas/standard_atmosphere.h"
 #include "hypan/engine/geometry/bodies.h"
 #include "hypan/engine/geometry/mesh_io.h"
+#include "hypan/engine/panel/motion.h"
 #include "hypan/engine/viscous/surface_friction.h"
 
 namespace hypan::batch {
@@ -859,7 +860,7 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
       job.motion.rigid.clear();
       for (const auto& e : *arr) {
         const auto v = e.value<std::string>();
-        static const std::vector<std::string> known{"pitch", "plunge", "yaw", "side", "roll"};
+        const std::vector<std::string>& known = engine::RigidMotionNames();
         if (!v || std::find(known.begin(), known.end(), *v) == known.end())
           r.Fail(e.source(), "rigid motions are \"pitch\", \"plunge\", \"yaw\", \"side\" and \"roll\"");
         if (std::find(job.motion.rigid.begin(), job.motion.rigid.end(), *v) != job.motion.rigid.end())

@@ -42,13 +42,7 @@ std::vector<engine::MotionField> JobMotions(const Job& job, const engine::Surfac
                                             const engine::Panels& panels, const engine::LoadReference& ref) {
   std::vector<engine::MotionField> out;
   const double pivot = job.motion.pivot.value_or(ref.moment_center.x());
-  for (const std::string& r : job.motion.rigid) {
-    if (r == "pitch") out.push_back(engine::PitchMotion(panels, pivot, ref.length));
-    if (r == "plunge") out.push_back(engine::PlungeMotion(panels, ref.length));
-    if (r == "yaw") out.push_back(engine::YawMotion(panels, pivot, ref.length));
-    if (r == "side") out.push_back(engine::SideMotion(panels, ref.length));
-    if (r == "roll") out.push_back(engine::RollMotion(panels, ref.length));
-  }
+  for (const std::string& r : job.motion.rigid) out.push_back(engine::RigidMotion(panels, r, pivot, ref.length));
   for (const ModeSpec& m : job.motion.modes)
     out.push_back(engine::VertexMotion(mesh, panels, m.name, engine::ReadModeFile(m.file, mesh.vertices.size()),
                                        ref.length));

@@ -18,6 +18,7 @@
 #include "hypan/engine/lifting/planar_lifting_surface.h"
 #include "hypan/engine/lifting/surface_correction.h"
 #include "hypan/engine/panel/loads.h"
+#include "hypan/engine/panel/motion.h"
 #include "hypan/engine/panel/unsteady_loads.h"
 #include "hypan/engine/panel_analysis.h"
 
@@ -142,21 +143,9 @@ MachSolution SolveMach(const SurfacePlane& p, const SurfaceSpec& s, double mach)
 }
 
 // The rigid motions of a harmonic group at reduced frequency k (on L_ref), each one's linear
-// lifting pressure per unit coordinate. A rigid field h = t + ω × (X − X_p) (docs/unsteady-linear.md:
-// pitch ω = ŷ, plunge t = L_ref ẑ, yaw ω = −ẑ, side t = L_ref ŷ, roll ω = −x̂; X_p = (pivot, 0, 0))
-// displaces the plane normally by h·n, and its incidence is a = −(ik/L_ref + ∂/∂x)(h·n) with
-// ∂(h·n)/∂x = (ω × x̂)·n.
-struct RigidField {
-  Eigen::Vector3d t, omega;
-};
-RigidField RigidFieldOf(const std::string& name, double ref_length) {
-  if (name == "pitch") return {Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY()};
-  if (name == "plunge") return {ref_length * Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Zero()};
-  if (name == "yaw") return {Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitZ()};
-  if (name == "side") return {ref_length * Eigen::Vector3d::UnitY(), Eigen::Vector3d::Zero()};
-  if (name == "roll") return {Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitX()};
-  throw engine::InputError("motion", fmt::format("unknown rigid motion '{}'", name));
-}
+// lifting pressure per unit coordinate. A rigid field h = t + ω × (X − X_p) (engine::RigidFieldOf,
+// the bodies' own) displaces the plane normally by h·n, and its incidence is
+// a = −(ik/L_ref + ∂/∂x)(h·n) with ∂(h·n)/∂x = (ω × x̂)·n.
 
 struct MotionSolution {
   std::string name;
@@ -170,13 +159,13 @@ std::vector<MotionSolution> SolveMotions(const SurfacePlane& p, const engine::Li
   const kernels::HarmonicKernelOptions options{job.method.harmonic_tolerance, job.method.harmonic_max_level};
   std::vector<MotionSolution> out;
   for (const std::string& name : job.motion.rigid) {
-    const RigidField f = RigidFieldOf(name, ref.length);
-    const double slope = f.omega.cross(Eigen::Vector3d::UnitX()).dot(p.normal);
+    const engine::RigidField f = engine::RigidFieldOf(name, ref.length);
+    const double slope = f.rotation.cross(Eigen::Vector3d::UnitX()).dot(p.normal);
     std::vector<std::complex<double>> a(mesh.surface.size());
     for (std::size_t i = 0; i < a.size(); ++i) {
       const engine::StripQuad& q = mesh.surface[i];
       const Eigen::Vector3d x = Eigen::Vector3d(q.CentroidX(), 0, 0) + q.CentroidY() * p.span_dir;
-      a[i] = std::complex<double>(-slope, -kl * (f.t + f.omega.cross(x - pivot)).dot(p.normal));
+      a[i] = std::complex<double>(-slope, -kl * (f.translation + f.rotation.cross(x - pivot)).dot(p.normal));
     }
     out.push_back({name, a, engine::SolvePlanarLiftingHarmonic(mesh, kl, a, options)});
   }

@@ -12,43 +12,41 @@
 #include "hypan/engine/core/errors.h"
 
 namespace hypan::engine {
-namespace {
+RigidField RigidFieldOf(const std::string& name, double ref_length) {
+  if (name == "pitch") return {Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY(), true};
+  if (name == "plunge") return {ref_length * Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Zero(), true};
+  if (name == "yaw") return {Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitZ(), false};
+  if (name == "side") return {ref_length * Eigen::Vector3d::UnitY(), Eigen::Vector3d::Zero(), false};
+  if (name == "roll") return {Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitX(), false};
+  throw InputError("motion", fmt::format("unknown rigid motion '{}'", name));
+}
 
-// A rigid motion h(X) = t + ω × (X - X_p): dh along ê_c is ω × ê_c everywhere.
-MotionField Rigid(const Panels& p, const std::string& name, const Eigen::Vector3d& translation,
-                  const Eigen::Vector3d& rotation, double pivot_x, double ref_length, bool symmetric) {
+// h(X) = t + ω × (X - X_p): dh along ê_c is ω × ê_c everywhere.
+MotionField RigidMotion(const Panels& p, const std::string& name, double pivot_x, double ref_length) {
   if (!(ref_length > 0)) throw InputError("reference.length", "the reference length must be > 0");
+  const RigidField f = RigidFieldOf(name, ref_length);
   MotionField m;
   m.name = name;
-  m.symmetric = symmetric;
+  m.symmetric = f.symmetric;
   m.h_hat.resize(p.count);
   for (auto& d : m.dh) d.resize(p.count);
   const Eigen::Vector3d pivot{pivot_x, 0, 0};
   for (std::size_t i = 0; i < p.count; ++i) {
-    m.h_hat[i] = (translation + rotation.cross(p.Centroid(i) - pivot)) / ref_length;
-    for (int c = 0; c < 3; ++c) m.dh[c][i] = rotation.cross(Eigen::Vector3d::Unit(c));
+    m.h_hat[i] = (f.translation + f.rotation.cross(p.Centroid(i) - pivot)) / ref_length;
+    for (int c = 0; c < 3; ++c) m.dh[c][i] = f.rotation.cross(Eigen::Vector3d::Unit(c));
   }
   return m;
 }
 
-}  // namespace
-
 MotionField PitchMotion(const Panels& p, double pivot_x, double ref_length) {
-  return Rigid(p, "pitch", Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY(), pivot_x, ref_length, true);
+  return RigidMotion(p, "pitch", pivot_x, ref_length);
 }
-MotionField PlungeMotion(const Panels& p, double ref_length) {
-  return Rigid(p, "plunge", ref_length * Eigen::Vector3d::UnitZ(), Eigen::Vector3d::Zero(), 0, ref_length, true);
-}
+MotionField PlungeMotion(const Panels& p, double ref_length) { return RigidMotion(p, "plunge", 0, ref_length); }
 MotionField YawMotion(const Panels& p, double pivot_x, double ref_length) {
-  return Rigid(p, "yaw", Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitZ(), pivot_x, ref_length, false);
+  return RigidMotion(p, "yaw", pivot_x, ref_length);
 }
-MotionField SideMotion(const Panels& p, double ref_length) {
-  return Rigid(p, "side", ref_length * Eigen::Vector3d::UnitY(), Eigen::Vector3d::Zero(), 0, ref_length, false);
-}
-
-MotionField RollMotion(const Panels& p, double ref_length) {
-  return Rigid(p, "roll", Eigen::Vector3d::Zero(), -Eigen::Vector3d::UnitX(), 0, ref_length, false);
-}
+MotionField SideMotion(const Panels& p, double ref_length) { return RigidMotion(p, "side", 0, ref_length); }
+MotionField RollMotion(const Panels& p, double ref_length) { return RigidMotion(p, "roll", 0, ref_length); }
 
 MotionField VertexMotion(const SurfaceMesh& mesh, const Panels& p, const std::string& name,
                          const std::vector<Eigen::Vector3d>& u, double ref_length) {

@@ -28,11 +28,27 @@ struct MotionField {
   bool symmetric = true;                           // mirror-symmetric about y = 0: admissible on a half body
 };
 
+// The rigid motions per unit coordinate, h = t + ω × (X − X_p), X_p = (pivot, 0, 0)
+// (docs/unsteady-linear.md): pitch θ nose-up ω = ŷ; plunge ζ = Z/L_ref, t = L_ref ẑ; yaw ψ
+// nose-right ω = −ẑ; side η = Y/L_ref, t = L_ref ŷ; roll φ right-wing-down ω = −x̂. The one
+// definition of their senses, for bodies and lifting surfaces.
+struct RigidField {
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero(), rotation = Eigen::Vector3d::Zero();
+  bool symmetric = true;  // about y = 0 (pitch, plunge)
+};
+inline const std::vector<std::string>& RigidMotionNames() {
+  static const std::vector<std::string> names{"pitch", "plunge", "yaw", "side", "roll"};
+  return names;
+}
+// Throws InputError("motion") for a name not in RigidMotionNames().
+RigidField RigidFieldOf(const std::string& name, double ref_length);
+// Its field on the panels.
+MotionField RigidMotion(const Panels& panels, const std::string& name, double pivot_x, double ref_length);
+
 MotionField PitchMotion(const Panels& panels, double pivot_x, double ref_length);
 MotionField PlungeMotion(const Panels& panels, double ref_length);
 MotionField YawMotion(const Panels& panels, double pivot_x, double ref_length);
 MotionField SideMotion(const Panels& panels, double ref_length);
-// Roll φ about the x axis, right-wing-down: h = −φ x̂ × X.
 MotionField RollMotion(const Panels& panels, double ref_length);
 
 // An elastic (or any) mode from displacements at the mesh vertices, in mesh length units per
