@@ -12,6 +12,7 @@
 #   viscous/     skin friction of a flight condition: flat-plate laws, running lengths, wall shear;
 #                the base-pressure correlation; the displacement thickness and displacement body
 #   lifting/     thin lifting surfaces: planforms, their diaphragm, the linear supersonic lifting pressure,
+#                modes given at points (the surface spline),
 #                the exact flat plate and the per-side hypersonic correction
 #   panel_analysis.h  the analysis API that runs them for one body
 add_library(hypan_engine STATIC
@@ -59,6 +60,7 @@ add_library(hypan_engine STATIC
   src/lifting/flat_plate.cpp
   src/lifting/surface_correction.cpp
   src/lifting/lifting_surface_friction.cpp
+  src/lifting/surface_mode.cpp
   src/panel_analysis.cpp
 )
 add_library(hypan::engine ALIAS hypan_engine)

@@ -18,6 +18,7 @@ hypan_add_gtest(kernels_unit_tests unit
   unit/ode_test.cpp
   unit/roots_test.cpp
   unit/cubic_interpolation_test.cpp
+  unit/plate_spline_test.cpp
   unit/pressure_rules_test.cpp
   unit/supersonic_influence_test.cpp
   unit/supersonic_influence_batch_test.cpp

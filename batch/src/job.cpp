@@ -598,10 +598,6 @@ void ParseSurfaces(const Reader& r, const toml::table& root, JobPurpose purpose,
     job.surfaces.push_back(s);
   }
   if (purpose != JobPurpose::kRun) return;
-  if (job.body.kind == "none" && job.Unsteady() && !job.motion.modes.empty())  // rigid motions only
-    r.Fail(root["motion"]["modes"].node()->source(),
-           "mode files on isolated lifting surfaces are not built yet: rigid motions (pitch, plunge, yaw, side, "
-           "roll)");
   if (job.body.kind == "none" && job.method.displacement != "none")
     r.Fail(root["method"]["displacement"].node()->source(),
            "the boundary layer's displacement on lifting surfaces is not built yet (their skin friction is): "

@@ -17,6 +17,7 @@
 #include "hypan/engine/lifting/lifting_surface_friction.h"
 #include "hypan/engine/lifting/planar_lifting_surface.h"
 #include "hypan/engine/lifting/surface_correction.h"
+#include "hypan/engine/lifting/surface_mode.h"
 #include "hypan/engine/panel/loads.h"
 #include "hypan/engine/panel/motion.h"
 #include "hypan/engine/panel/unsteady_loads.h"
@@ -142,32 +143,51 @@ MachSolution SolveMach(const SurfacePlane& p, const SurfaceSpec& s, double mach)
   return ms;
 }
 
-// The rigid motions of a harmonic group at reduced frequency k (on L_ref), each one's linear
-// lifting pressure per unit coordinate. A rigid field h = t + ω × (X − X_p) (engine::RigidFieldOf,
-// the bodies' own) displaces the plane normally by h·n, and its incidence is
-// a = −(ik/L_ref + ∂/∂x)(h·n) with ∂(h·n)/∂x = (ω × x̂)·n.
+// A mode given at points: its spline over the table's plane (engine/lifting/surface_mode.h).
+struct SurfaceMode {
+  std::string name;
+  engine::PlaneModeSpline spline;
+};
 
+// The motions of a harmonic group at reduced frequency k (on L_ref), each one's normal
+// displacement h·n per quad and linear lifting pressure per unit coordinate. A rigid field
+// h = t + ω × (X − X_p) (engine::RigidFieldOf, the bodies' own) displaces the plane normally by
+// h·n, with ∂(h·n)/∂x = (ω × x̂)·n; a mode by its spline's h·n and ∂/∂x. Either way the incidence is
+// a = −(ik/L_ref + ∂/∂x)(h·n).
 struct MotionSolution {
   std::string name;
+  bool rigid = true;
+  std::vector<double> w;                             // per surface quad: h·n [length]
   std::vector<std::complex<double>> incidence, dcp;  // per surface quad
 };
 
 std::vector<MotionSolution> SolveMotions(const SurfacePlane& p, const engine::LiftingSurfaceMesh& mesh, const Job& job,
-                                         const engine::LoadReference& ref, double k) {
+                                         const std::vector<SurfaceMode>& modes, const engine::LoadReference& ref,
+                                         double k) {
   const double kl = k / ref.length;
   const Eigen::Vector3d pivot{job.motion.pivot.value_or(ref.moment_center.x()), 0, 0};
   const kernels::HarmonicKernelOptions options{job.method.harmonic_tolerance, job.method.harmonic_max_level};
   std::vector<MotionSolution> out;
+  auto add = [&](MotionSolution m, const std::vector<double>& dw_dx) {
+    m.incidence.resize(m.w.size());
+    for (std::size_t i = 0; i < m.w.size(); ++i) m.incidence[i] = std::complex<double>(-dw_dx[i], -kl * m.w[i]);
+    m.dcp = engine::SolvePlanarLiftingHarmonic(mesh, kl, m.incidence, options);
+    out.push_back(std::move(m));
+  };
   for (const std::string& name : job.motion.rigid) {
     const engine::RigidField f = engine::RigidFieldOf(name, ref.length);
-    const double slope = f.rotation.cross(Eigen::Vector3d::UnitX()).dot(p.normal);
-    std::vector<std::complex<double>> a(mesh.surface.size());
-    for (std::size_t i = 0; i < a.size(); ++i) {
+    MotionSolution m{name, true, std::vector<double>(mesh.surface.size()), {}, {}};
+    for (std::size_t i = 0; i < m.w.size(); ++i) {
       const engine::StripQuad& q = mesh.surface[i];
       const Eigen::Vector3d x = Eigen::Vector3d(q.CentroidX(), 0, 0) + q.CentroidY() * p.span_dir;
-      a[i] = std::complex<double>(-slope, -kl * (f.translation + f.rotation.cross(x - pivot)).dot(p.normal));
+      m.w[i] = (f.translation + f.rotation.cross(x - pivot)).dot(p.normal);
     }
-    out.push_back({name, a, engine::SolvePlanarLiftingHarmonic(mesh, kl, a, options)});
+    add(std::move(m),
+        std::vector<double>(mesh.surface.size(), f.rotation.cross(Eigen::Vector3d::UnitX()).dot(p.normal)));
+  }
+  for (const SurfaceMode& mode : modes) {
+    engine::PlaneModeField f = mode.spline.On(mesh);
+    add(MotionSolution{mode.name, false, std::move(f.w), {}, {}}, f.dw_dx);
   }
   return out;
 }
@@ -245,6 +265,7 @@ struct SurfaceRun {
   bool corrected;  // model = "unified": the exact surface pressures' correction
   double delta;    // deflection [rad]
   std::optional<engine::FlightCondition> flight;  // [flow]'s, for the skin friction
+  std::vector<SurfaceMode> modes;                 // [motion] modes, in the job's order
 };
 
 // Each surface quad's incidence along the plane's normal: the free stream's and its surface's
@@ -290,7 +311,7 @@ DerivativeRow SolveRow(const SurfaceRun& run, double mach, double k, MachSolutio
     d.sideslip = DerivativeRow::Sideslip{lb.CY, lb.Cn, lb.Cl};
     if (!job.Unsteady()) return d;
     const double k_eval = k > 0 ? k : engine::kQuasiSteadyK;
-    motions = SolveMotions(run.plane, ms.mesh, job, run.ref, k_eval);
+    motions = SolveMotions(run.plane, ms.mesh, job, run.modes, run.ref, k_eval);
     auto named = [&](const char* name) {
       return std::find_if(motions.begin(), motions.end(), [&](const MotionSolution& m) { return m.name == name; });
     };
@@ -398,8 +419,9 @@ void MotionLoads(const SurfaceRun& run, const MachSolution& ms, const std::vecto
     mean_lift[i] = a_free * ms.unit[i] + a_deflection * ms.deflection[i];
   const Linearization lin =
       Linearize(run.plane.planform, ms, incidence, mean_lift, run.corrected, mach, run.job.flow.gamma, &detached);
+  std::vector<std::vector<std::complex<double>>> normal;  // each motion's normal pressure
   for (const MotionSolution& m : motions) {
-    const std::vector<std::complex<double>> cp = Linearized(lin, m.dcp, m.incidence);
+    const std::vector<std::complex<double>>& cp = normal.emplace_back(Linearized(lin, m.dcp, m.incidence));
     const ComplexLoads l = IntegrateComplex(run.plane, run.s, ms.mesh, cp, run.ref);
     r.motions.push_back({m.name, l.CN, l.CA, l.CY, l.Cm, l.Cn, l.Cl, std::nullopt, {}});
     for (int c = 0; c < run.s.count; ++c) r.motions.back().component_Ch.emplace_back(run.plane.names[c], l.hinge[c]);
@@ -410,9 +432,19 @@ void MotionLoads(const SurfaceRun& run, const MachSolution& ms, const std::vecto
         "a surface is turned beyond its shock's detachment at M {:g}: its motion pressures are linear theory's, "
         "without the hypersonic correction",
         mach);
+  // A mode's row: ∫ ΔCp_j (h_i·n) dS / (S_ref L_ref) summed over the quads (a rigid field's is the
+  // same sum, taken from the loads about the pivot).
   for (const MotionSolution& mi : motions) {
     r.gaf.emplace_back();
-    for (const ComplexLoads& lj : at_pivot) r.gaf.back().push_back(GeneralizedForce(mi.name, lj));
+    for (std::size_t j = 0; j < motions.size(); ++j) {
+      if (mi.rigid) {
+        r.gaf.back().push_back(GeneralizedForce(mi.name, at_pivot[j]));
+        continue;
+      }
+      std::complex<double> q = 0;
+      for (std::size_t i = 0; i < mi.w.size(); ++i) q += normal[j][i] * (mi.w[i] * ms.mesh.surface[i].Area());
+      r.gaf.back().push_back(q / (run.ref.area * run.ref.length));
+    }
   }
 }
 
@@ -427,8 +459,12 @@ RunResult RunSurfaceJob(const Job& job) {
   ref.area = job.reference.area.value_or(s.count * s.Area());
   ref.length = job.reference.length.value_or(s.MeanAerodynamicChord());
   ref.moment_center = {job.reference.moment_center[0], job.reference.moment_center[1], job.reference.moment_center[2]};
-  SurfaceRun run{job, s, MakePlane(s), ref, job.method.model == "unified", s.deflection_deg * kDeg, std::nullopt};
+  SurfaceRun run{job, s, MakePlane(s), ref, job.method.model == "unified", s.deflection_deg * kDeg, std::nullopt, {}};
   if (job.flow.flight.Viscous()) run.flight = FlightConditionOf(job.flow.flight);
+  if (job.Unsteady())
+    for (const ModeSpec& m : job.motion.modes)
+      run.modes.push_back({m.name, engine::PlaneModeSpline(engine::ReadPointModeFile(m.file), run.plane.planform,
+                                                           run.plane.span_dir, run.plane.normal, s.name)});
   RunResult out;
   out.reference_area = ref.area;
   out.reference_length = ref.length;

@@ -1501,6 +1501,88 @@ class Cli(unittest.TestCase):
         self.assertAlmostEqual(row["Cl_p"], roll["Cl"]["im"] / 0.02, places=10)
         self.assertAlmostEqual(row["Cn_p"], 0, places=10)
 
+    def test_a_surface_mode_given_at_points_is_splined_onto_the_quads(self):
+        # A lifting surface's mode is its structural points' displacements (x, y, z, dx, dy, dz),
+        # carried onto the quads by the infinite plate spline of the normal displacement, which
+        # reproduces a linear field exactly: rigid motions given as modes at scattered points must
+        # give the rigid motions' loads, hinge moments and generalized forces (thick wing, unified
+        # model, at incidence: the correction's linearization too), and a vertical fin's yaw as well.
+        with tempfile.TemporaryDirectory() as d:
+            def write_mode(name, field, points):
+                with open(Path(d) / name, "w") as f:
+                    f.write("# x, y, z, dx, dy, dz\nx,y,z,dx,dy,dz\n")
+                    for x, y, z in points:
+                        f.write(",".join(f"{v:.17g}" for v in (x, y, z, *field(x, y, z))) + "\n")
+            pivot = 0.3
+            scattered = [((0.37 * i) % 1.1 - 0.05, ((0.61 * i) % 2.2) - 1.1, 0.0) for i in range(1, 40)]
+            write_mode("pitch.csv", lambda x, y, z: (z, 0, -(x - pivot)), scattered)
+            write_mode("plunge.csv", lambda x, y, z: (0.2, -0.1, 1), scattered)  # in-plane parts do nothing
+            write_mode("roll.csv", lambda x, y, z: (0, z, -y), scattered)
+            wing = ('[body]\nkind = "none"\n[[surface]]\nname = "w"\nroot_chord = 1\nspan = 1\ncount = 2\n'
+                    'airfoil = "double-wedge"\nthickness_ratio = 0.04\nchordwise_panels = 8\nspanwise_panels = 8\n'
+                    '[flow]\nmach = [2, 6]\nalpha_deg = [0, 4]\nk = 0.2\n')
+            motion = (f'[motion]\npivot = {pivot}\nrigid = ["pitch", "plunge", "roll"]\n'
+                      'modes = [{name = "mp", file = "pitch.csv"}, {name = "mz", file = "plunge.csv"}, '
+                      '{name = "mr", file = "roll.csv"}]\n')
+            job = Path(d) / "w.toml"
+            job.write_text(wing + motion)
+            p = run("run", str(job), "--json")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            pairs = {"pitch": "mp", "plunge": "mz", "roll": "mr"}
+
+            def check(cases):
+                for c in cases:
+                    self.assertEqual(c["status"], "ok", c["message"])
+                    names = c["gaf"]["modes"]
+                    for rigid, mode in pairs.items():
+                        a, b = c["motions"][rigid], c["motions"][mode]
+                        for key in ("CN", "Cm", "Cl", "CY", "Cn"):
+                            for part in ("re", "im"):
+                                self.assertAlmostEqual(b[key][part], a[key][part], delta=1e-9, msg=(rigid, key))
+                        for comp, ch in a["components"].items():
+                            self.assertAlmostEqual(b["components"][comp]["Ch"]["re"], ch["Ch"]["re"], delta=1e-9)
+                        i, j = names.index(rigid), names.index(mode)
+                        for part in ("re", "im"):
+                            g = c["gaf"][part]
+                            for n in range(len(names)):  # the mode's row and column are the rigid field's
+                                self.assertAlmostEqual(g[j][n], g[i][n], delta=1e-9, msg=(rigid, n))
+                                self.assertAlmostEqual(g[n][j], g[n][i], delta=1e-9, msg=(rigid, n))
+            check(json.loads(p.stdout)["cases"])
+            self.assertGreater(abs(json.loads(p.stdout)["cases"][1]["motions"]["mp"]["CN"]["re"]), 0.5)
+            # A vertical fin (span +z, normal -y) yawing about the pivot, the mode given in its plane.
+            fin_points = [(x, 0.0, z + 1.1) for x, _, z in [(p_[0], 0, p_[1]) for p_ in scattered]]
+            write_mode("yaw.csv", lambda x, y, z: (y, -(x - pivot), 0), fin_points)
+            fin = wing.replace("count = 2\n", "count = 1\nroll_deg = 90\n")
+            job.write_text(fin + f'[motion]\npivot = {pivot}\nrigid = ["yaw"]\nmodes = [{{name = "my", file = "yaw.csv"}}]\n')
+            p = run("run", str(job), "--json")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            pairs = {"yaw": "my"}
+            check(json.loads(p.stdout)["cases"])
+            # Points that cannot carry a spline, or a file that is not one: exit 2, the file named.
+            bad = {"four.csv": "0,0,0,1\n1,0,0,1\n0,1,0,1\n",
+                   "nan.csv": "0,0,0,0,0,1\n1,0,0,0,0,nan\n0,1,0,0,0,1\n",
+                   "line.csv": "0,-1,0,0,0,1\n0.5,0,0,0,0,1\n1,1,0,0,0,1\n",
+                   "twice.csv": "0,-1,0,0,0,1\n1,1,0,0,0,1\n0,-1,0,0,0,2\n",
+                   "half.csv": "0,0,0,0,0,1\n1,0,0,0,0,1\n0,1,0,0,0,1\n1,1,0,0,0,1\n"}
+            words = {"four.csv": "four.csv:1: a lifting surface's mode gives x, y, z, dx, dy, dz",
+                     "nan.csv": "nan.csv:2: a coordinate or displacement is not finite",
+                     "line.csv": "lie on one line", "twice.csv": "twice.csv:3: this point and line 1's",
+                     "half.csv": "both halves of a wing"}
+            for name, text in bad.items():
+                (Path(d) / name).write_text(text)
+                job.write_text(wing + f'[motion]\nrigid = ["pitch"]\nmodes = [{{name = "m", file = "{name}"}}]\n')
+                p = run("run", str(job))
+                self.assertEqual(p.returncode, 2, name + p.stderr)
+                self.assertIn(words[name], p.stderr)
+
+    def test_the_example_wing_modes_are_what_their_script_writes(self):
+        with tempfile.TemporaryDirectory() as d:
+            p = subprocess.run([sys.executable, str(SOURCE / "python" / "examples" / "cantilever_wing_modes.py"), d],
+                               capture_output=True, text=True)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            for name in ("cantilever-bending.csv", "cantilever-torsion.csv"):
+                self.assertEqual((Path(d) / name).read_text(), (SOURCE / "jobs" / "modes" / name).read_text(), name)
+
     def test_a_body_of_revolution_yaws_as_it_pitches_and_rolling_turns_its_normal_force(self):
         # Rolling a body of revolution leaves its surface in place: at alpha = 0 no load; at alpha its
         # normal force turns with it, d(CY)/d(phi) = -CN (in body axes the wind turns the other way).
@@ -1664,8 +1746,6 @@ class Cli(unittest.TestCase):
                 (base + 'count = 4\n' + flow, "count > 2"),
                 (base + 'airfoil = "biconvex"\n' + flow, "needs thickness_ratio > 0"),
                 (base + 'thickness_ratio = 0.05\n' + flow, "needs a section"),
-                (base + flow + 'k = 0.1\n[motion]\nmodes = [{ name = "m1", file = "'
-                 + (SOURCE / "README.md").as_posix() + '" }]\n', "mode files"),
                 (base + flow + '[method]\ndisplacement = "effective-body"\n', "displacement"),
                 (base + 'root_chord = 2\n' + flow, "root_chord"),
                 (base + 'chordwise_panels = 500\n' + flow, "chordwise_panels"),

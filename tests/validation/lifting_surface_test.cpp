@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
+#include <functional>
 #include <numbers>
 #include <vector>
 
@@ -13,6 +15,7 @@
 #include "hypan/engine/lifting/flat_plate.h"
 #include "hypan/engine/lifting/planar_lifting_surface.h"
 #include "hypan/engine/lifting/surface_correction.h"
+#include "hypan/engine/lifting/surface_mode.h"
 
 namespace hypan::engine {
 namespace {
@@ -185,36 +188,43 @@ TEST(LiftingSurface, HarmonicAtZeroFrequencyIsSteady) {
   }
 }
 
-// Pitch about mid-chord of a rectangular wing (A = 4). Behind the tip Mach cones the domain of
-// dependence holds only the two-dimensional wing, so the lifting pressure there is the exact
-// oscillating supersonic airfoil's (Garrick & Rubinow 1946; the 3-D kernel integrated across the
-// Mach cone): φ/U = (1/β) ∫_0^x a(ξ) e^{-iλ(x-ξ)} J0(μ(x-ξ)) dξ, a = θ(1 + ik(x − x_p)),
+// A chordwise motion of a rectangular wing (A = 4), the incidence a(x) the same on every strip.
+// Behind the tip Mach cones the domain of dependence holds only the two-dimensional wing, so the
+// lifting pressure there is the exact oscillating supersonic airfoil's (Garrick & Rubinow 1946;
+// the 3-D kernel integrated across the Mach cone): φ/U = (1/β) ∫_0^x a(ξ) e^{-iλ(x-ξ)} J0(μ(x-ξ)) dξ,
 // ΔCp = 4(φ_x + ikφ); evaluated here by quadrature (panel means). Returns the worst departure of
-// the interior quads over 4/β, and with `piston` that from first-order piston theory ΔCp = 4a/M
-// (mean over the quads, relative).
+// the interior quads over 4/β, and that from first-order piston theory ΔCp = 4a/M (mean over the
+// quads, relative). `on_mesh` gives the solver's incidence of each quad (by default a(x) at its
+// centroid).
 struct AirfoilCheck {
   double worst = 0, piston = 0;
+  double lift = 0;  // |∫ (ΔCp − exact)| / |∫ exact| over the interior quads
   int interior = 0;
 };
-AirfoilCheck OscillatingAirfoilCheck(double mach, double k, int chordwise, int spanwise) {
-  const double B = std::sqrt(mach * mach - 1), pivot = 0.5, A = 4;
+using ChordwiseIncidence = std::function<std::complex<double>(double)>;
+using MeshIncidence = std::function<std::vector<std::complex<double>>(const LiftingSurfaceMesh&)>;
+AirfoilCheck OscillatingAirfoilCheck(double mach, double k, int chordwise, int spanwise, const ChordwiseIncidence& a_of,
+                                     const MeshIncidence& on_mesh = {}) {
+  const double B = std::sqrt(mach * mach - 1), A = 4;
   const double lambda = k * mach * mach / (B * B), mu = k * mach / (B * B);
   const Planform wing = MirroredWing({1, 1, A / 2, 0, 0});
   const LiftingSurfaceMesh m = MeshPlanform(wing, mach, {chordwise, spanwise});
   std::vector<std::complex<double>> a(m.surface.size());
-  for (std::size_t i = 0; i < a.size(); ++i) a[i] = {1, k * (m.surface[i].CentroidX() - pivot)};
+  for (std::size_t i = 0; i < a.size(); ++i) a[i] = a_of(m.surface[i].CentroidX());
+  if (on_mesh) a = on_mesh(m);
   const std::vector<std::complex<double>> dcp = SolvePlanarLiftingHarmonic(m, k, a);
   auto phi = [&](double x) {  // midpoint rule on 4000 intervals
     std::complex<double> sum = 0;
     const int n = 4000;
     for (int j = 0; j < n; ++j) {
       const double xi = x * (j + 0.5) / n, r = x - xi;
-      sum += std::complex<double>(1, k * (xi - pivot)) * std::polar(1.0, -lambda * r) * std::cyl_bessel_j(0.0, mu * r);
+      sum += a_of(xi) * std::polar(1.0, -lambda * r) * std::cyl_bessel_j(0.0, mu * r);
     }
     return sum * (x / n) / B;
   };
   AirfoilCheck out;
   double piston_sum = 0, piston_norm = 0;
+  std::complex<double> lift_error = 0, lift_exact = 0;
   for (std::size_t i = 0; i < m.surface.size(); ++i) {
     const StripQuad& q = m.surface[i];
     if (A / 2 - std::max(std::abs(q.y0), std::abs(q.y1)) < q.xb0 / B) continue;  // in a tip cone
@@ -225,16 +235,24 @@ AirfoilCheck OscillatingAirfoilCheck(double mach, double k, int chordwise, int s
     for (int s2 = 0; s2 < samples; ++s2) {
       const double x = q.xa0 + (q.xb0 - q.xa0) * (s2 + 0.5) / samples;
       mean += phi(x) / double(samples);
-      piston += 4 / mach * std::complex<double>(1, k * (x - pivot)) / double(samples);
+      piston += 4 / mach * a_of(x) / double(samples);
     }
     const std::complex<double> exact =
         4.0 * ((phi(q.xb0) - phi(q.xa0)) / (q.xb0 - q.xa0) + std::complex<double>(0, k) * mean);
     out.worst = std::max(out.worst, std::abs(dcp[i] - exact) / (4 / B));
+    lift_error += (dcp[i] - exact) * q.Area(), lift_exact += exact * q.Area();
     piston_sum += std::abs(dcp[i] - piston);
     piston_norm += std::abs(piston);
   }
   out.piston = piston_sum / piston_norm;
+  out.lift = std::abs(lift_error) / std::abs(lift_exact);
   return out;
+}
+
+// Pitch about mid-chord: a = θ(1 + ik(x − x_p)).
+AirfoilCheck PitchCheck(double mach, double k, int chordwise, int spanwise) {
+  return OscillatingAirfoilCheck(mach, k, chordwise, spanwise,
+                                 [k](double x) { return std::complex<double>(1, k * (x - 0.5)); });
 }
 
 // Measured (worst over 4/β): M 2, k 0.5, 16 × 8 quads: 4e-5. M 10, 32 chordwise, 16 spanwise:
@@ -243,14 +261,62 @@ AirfoilCheck OscillatingAirfoilCheck(double mach, double k, int chordwise, int s
 // 0.5 % at M 10, k 0.5–2, and by more at larger k — as the exact airfoil does (1.9 % at k 5, 8 % at
 // k 20), which reaches piston theory only as k → ∞.
 TEST(LiftingSurface, HarmonicPitchAgainstTheExactOscillatingAirfoil) {
-  const AirfoilCheck low = OscillatingAirfoilCheck(2, 0.5, 16, 8);
+  const AirfoilCheck low = PitchCheck(2, 0.5, 16, 8);
   EXPECT_GT(low.interior, 10);
   EXPECT_LT(low.worst, 5e-4);
-  const AirfoilCheck high = OscillatingAirfoilCheck(10, 5, 32, 16);
+  const AirfoilCheck high = PitchCheck(10, 5, 32, 16);
   EXPECT_LT(high.worst, 5e-3);
-  const AirfoilCheck piston = OscillatingAirfoilCheck(10, 1, 16, 4);
+  const AirfoilCheck piston = PitchCheck(10, 1, 16, 4);
   EXPECT_LT(piston.worst, 1e-3);
   EXPECT_LT(piston.piston, 0.01);
+}
+
+// A camber mode given at points: w = x² c (chord c = 1) at a grid of "structural" points over
+// the wing (chordwise step `step`, spanwise 0.25), carried onto the quads by the surface spline
+// (engine/lifting/surface_mode.h); its incidence a = −(ik + ∂/∂x) w against the exact oscillating
+// airfoil of that exact w, a = −(2x + ikx²). The spline's own error is what the point grid adds
+// to the solver's (the same check with the exact incidence at the centroids).
+AirfoilCheck CamberModeCheck(double mach, double k, double step, bool splined) {
+  const ChordwiseIncidence exact = [k](double x) { return -std::complex<double>(2 * x, k * x * x); };
+  if (!splined) return OscillatingAirfoilCheck(mach, k, 16, 8, exact);
+  PointMode mode;
+  mode.file = "camber";
+  const int nx = static_cast<int>(std::lround(1 / step));
+  for (int i = 0; i <= nx; ++i)
+    for (int j = 0; j <= 16; ++j) {
+      const double x = i * step, y = -2 + 0.25 * j;
+      mode.point.emplace_back(x, y, 0.0), mode.displacement.emplace_back(0.0, 0.0, x * x);
+      mode.line.push_back(static_cast<int>(mode.point.size()));
+    }
+  const Planform wing = MirroredWing({1, 1, 2, 0, 0});
+  const PlaneModeSpline spline(mode, wing, {0, 1, 0}, {0, 0, 1}, "wing");
+  return OscillatingAirfoilCheck(mach, k, 16, 8, exact, [&](const LiftingSurfaceMesh& m) {
+    const PlaneModeField f = spline.On(m);
+    std::vector<std::complex<double>> a(f.w.size());
+    for (std::size_t i = 0; i < a.size(); ++i) a[i] = -std::complex<double>(f.dw_dx[i], k * f.w[i]);
+    return a;
+  });
+}
+
+// Measured (M 2, k 0.5, 16 × 8 quads): worst quad over 4/β 3.2e-4 with the exact incidence;
+// splined on points 0.25 c and 0.1 c apart 1.1e-1 and 3.9e-2 (first order in the spacing: the
+// spline's free edges straighten it at the points' leading and trailing rows, so the edge quads'
+// slopes are off), while the strip's lift is within 4.9e-4 and 2.7e-4 (2.8e-4 exact): the lift of
+// a strip is 4 φ(trailing edge)/U, the chordwise integral of the slope, which the spline carries
+// exactly between its points.
+TEST(LiftingSurface, SplinedCamberModeAgainstTheExactOscillatingAirfoil) {
+  const AirfoilCheck exact = CamberModeCheck(2, 0.5, 0, false);
+  const AirfoilCheck coarse = CamberModeCheck(2, 0.5, 0.25, true), fine = CamberModeCheck(2, 0.5, 0.1, true);
+  std::printf("camber mode, worst over 4/B: exact incidence %.2e, splined on 0.25 c %.2e, on 0.1 c %.2e\n", exact.worst,
+              coarse.worst, fine.worst);
+  std::printf("camber mode, strip lift: exact incidence %.2e, splined on 0.25 c %.2e, on 0.1 c %.2e\n", exact.lift,
+              coarse.lift, fine.lift);
+  EXPECT_GT(exact.interior, 10);
+  EXPECT_LT(exact.worst, 5e-4);
+  EXPECT_LT(exact.lift, 5e-4);
+  EXPECT_LT(coarse.lift, 1e-3);
+  EXPECT_LT(fine.lift, 5e-4);
+  EXPECT_LT(fine.worst, 0.5 * coarse.worst);
 }
 
 // The correction on a swept supersonic edge. Between the leading edge and the Mach cones of the

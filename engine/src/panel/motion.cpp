@@ -87,13 +87,18 @@ MotionField VertexMotion(const SurfaceMesh& mesh, const Panels& p, const std::st
   return m;
 }
 
-std::vector<Eigen::Vector3d> ReadModeFile(const std::string& path, std::size_t vertices) {
+std::ifstream OpenModeFile(const std::string& path) {
   std::error_code ec;  // a device (/dev/zero) would be read forever, a folder as empty
   if (!std::filesystem::is_regular_file(path, ec))
     throw InputError("mode", fmt::format("{}: cannot open the mode file ({})", path,
                                          std::filesystem::exists(path, ec) ? "not a regular file" : "not found"));
   std::ifstream in(path);
   if (!in) throw InputError("mode", fmt::format("{}: cannot open the mode file", path));
+  return in;
+}
+
+std::vector<Eigen::Vector3d> ReadModeFile(const std::string& path, std::size_t vertices) {
+  std::ifstream in = OpenModeFile(path);
   std::vector<Eigen::Vector3d> u(vertices, Eigen::Vector3d::Zero());
   std::vector<char> seen(vertices, 0);
   std::string line;

@@ -11,6 +11,7 @@
 //   yaw    ψ: nose-right rotation about the z-parallel axis through the pivot, h = -ψ ẑ × (X - X_p)
 //   side   η: translation h = η L_ref ŷ (starboard)
 #include <array>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -61,5 +62,8 @@ MotionField VertexMotion(const SurfaceMesh& mesh, const Panels& panels, const st
 // vertex once), or a Nastran punch/f06-style eigenvector table ("GRID_ID T1 T2 T3 ..." with grid
 // ids 1-based matching the vertex order). Throws InputError naming the file and line.
 std::vector<Eigen::Vector3d> ReadModeFile(const std::string& path, std::size_t vertices);
+// The mode file opened for reading; throws InputError("mode") naming it when it is missing, not a
+// regular file (a device would be read forever) or unreadable.
+std::ifstream OpenModeFile(const std::string& path);
 
 }  // namespace hypan::engine
