@@ -583,10 +583,24 @@ void ParseSurfaces(const Reader& r, const toml::table& root, JobPurpose purpose,
         r.Fail(at,
                "more than one [[surface]] table (surfaces in several planes or in tandem) is not built yet: "
                "one table of one or two coplanar surfaces (docs/lifting-surfaces.md)");
-      if (s.count > 2)
+      if (s.count == 3 || s.count > 4)
         r.Fail(t.get("count")->source(),
-               "count > 2 (surfaces in several planes) is not built yet without a body: "
-               "count = 1 (one surface) or 2 (a planar wing)");
+               fmt::format("count = {} (surfaces in several planes) is not built yet without a body: count = 1 (one "
+                           "surface), 2 (a planar wing) or 4 (a cruciform)",
+                           s.count));
+      // A cruciform is two perpendicular planar wings, uncoupled only while each one's flow is
+      // symmetric about the other's plane (docs/lifting-surfaces.md, "Cruciform").
+      if (s.count == 4 && s.root_offset > 0)
+        r.Fail(t.get("root_offset")->source(),
+               "root_offset > 0 with count = 4 leaves a gap that only a body fills: not built yet");
+      if (s.count == 4 && s.thickness_ratio > 0)
+        r.Fail(t.get("thickness_ratio")->source(),
+               "thick fins of a cruciform are not built yet (each plane's thickness waves reach the other plane's "
+               "fins): flat fins with count = 4");
+      if (s.count == 4 && s.deflection_deg != 0)
+        r.Fail(t.get("deflection_deg")->source(),
+               "deflected fins of a cruciform are not built yet (equal deflections roll it, which couples its two "
+               "planes)");
       if (s.count == 2 && s.root_offset > 0)
         r.Fail(t.get("root_offset")->source(),
                "root_offset > 0 with count = 2 leaves a gap that only a body fills: not built yet");
@@ -598,6 +612,18 @@ void ParseSurfaces(const Reader& r, const toml::table& root, JobPurpose purpose,
     job.surfaces.push_back(s);
   }
   if (purpose != JobPurpose::kRun) return;
+  const bool cruciform =
+      std::any_of(job.surfaces.begin(), job.surfaces.end(), [](const SurfaceSpec& s) { return s.count == 4; });
+  if (cruciform && job.Unsteady()) {
+    if (std::find(job.motion.rigid.begin(), job.motion.rigid.end(), "roll") != job.motion.rigid.end())
+      r.Fail(root["motion"]["rigid"].node()->source(),
+             "a rolling cruciform is not built yet (its rolling flow couples its two planes): pitch, plunge, yaw "
+             "and side");
+    if (!job.motion.modes.empty())
+      r.Fail(root["motion"]["modes"].node()->source(),
+             "modes of a cruciform are not built yet (a mode's flow may couple its two planes): rigid pitch, "
+             "plunge, yaw and side");
+  }
   if (job.body.kind == "none" && job.method.displacement != "none")
     r.Fail(root["method"]["displacement"].node()->source(),
            "the boundary layer's displacement on lifting surfaces is not built yet (their skin friction is): "

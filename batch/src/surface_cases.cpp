@@ -448,18 +448,10 @@ void MotionLoads(const SurfaceRun& run, const MachSolution& ms, const std::vecto
   }
 }
 
-}  // namespace
-
-RunResult RunSurfaceJob(const Job& job) {
-  if (job.body.kind != "none" || job.surfaces.size() != 1)
-    throw JobError(
-        fmt::format("{}: isolated lifting surfaces need [body] kind = \"none\" and one [[surface]] table", job.path));
-  const SurfaceSpec& s = job.surfaces.front();
-  engine::LoadReference ref;
-  ref.area = job.reference.area.value_or(s.count * s.Area());
-  ref.length = job.reference.length.value_or(s.MeanAerodynamicChord());
-  ref.moment_center = {job.reference.moment_center[0], job.reference.moment_center[1], job.reference.moment_center[2]};
-  SurfaceRun run{job, s, MakePlane(s), ref, job.method.model == "unified", s.deflection_deg * kDeg, std::nullopt, {}};
+// The cases of one planar table (one or two surfaces in one plane), on the job's reference.
+RunResult RunPlane(const Job& job, const SurfaceSpec& s, const engine::LoadReference& ref, SurfacePlane plane) {
+  SurfaceRun run{job,          s, std::move(plane), ref, job.method.model == "unified", s.deflection_deg * kDeg,
+                 std::nullopt, {}};
   if (job.flow.flight.Viscous()) run.flight = FlightConditionOf(job.flow.flight);
   if (job.Unsteady())
     for (const ModeSpec& m : job.motion.modes)
@@ -510,6 +502,95 @@ RunResult RunSurfaceJob(const Job& job) {
     }
   }
   return out;
+}
+
+// The two planes' messages, each said once and named by its fins where they differ.
+std::string JoinMessages(const std::string& a, const std::string& b, const std::string& name) {
+  if (a == b) return a;
+  std::string out = a.empty() ? "" : fmt::format("{0}_1 and {0}_3: {1}", name, a);
+  if (!b.empty()) out += fmt::format("{0}{1}_2 and {1}_4: {2}", out.empty() ? "" : "; ", name, b);
+  return out;
+}
+
+// x_cp from the loads about the moment centre, or `fallback` where there is no normal force.
+double CentreOfPressure(const engine::LoadReference& ref, double CN, double Cm, double fallback) {
+  return std::abs(CN) > 1e-9 ? ref.moment_center.x() / ref.length - Cm / CN : fallback;
+}
+
+// A cruciform's loads from its two perpendicular planar wings, solved apart (docs/lifting-surfaces.md,
+// "Cruciform"): every load, motion and generalized force is their sum; the components interleave
+// as the fins lie in roll (name_1 and name_3 in the first plane, name_2 and name_4 in the second).
+RunResult CruciformOf(RunResult a, const RunResult& b, const engine::LoadReference& ref, const std::string& name) {
+  auto interleave = [](auto& x, const auto& y) {
+    auto out = x;
+    out.clear();
+    for (std::size_t i = 0; i < x.size(); ++i) out.push_back(x[i]), out.push_back(y[i]);
+    x = std::move(out);
+  };
+  for (std::size_t i = 0; i < a.derivatives.size(); ++i) {
+    DerivativeRow& x = a.derivatives[i];
+    const DerivativeRow& y = b.derivatives[i];
+    if (y.status != "ok") x.status = y.status;
+    x.message = JoinMessages(x.message, y.message, name);
+    x.CN_alpha += y.CN_alpha, x.Cm_alpha += y.Cm_alpha;
+    x.xcp = CentreOfPressure(ref, x.CN_alpha, x.Cm_alpha, x.xcp);
+    if (x.sideslip && y.sideslip)
+      x.sideslip->CY_beta += y.sideslip->CY_beta, x.sideslip->Cn_beta += y.sideslip->Cn_beta,
+          x.sideslip->Cl_beta += y.sideslip->Cl_beta;
+    if (x.dynamic && y.dynamic) {
+      auto& d = *x.dynamic;
+      const auto& e = *y.dynamic;
+      d.CNq_plus_CNalphadot += e.CNq_plus_CNalphadot, d.Cmq_plus_Cmalphadot += e.Cmq_plus_Cmalphadot;
+      d.CN_alphadot += e.CN_alphadot, d.Cm_alphadot += e.Cm_alphadot, d.CN_q += e.CN_q, d.Cm_q += e.Cm_q;
+    }
+    if (x.yaw_damping && y.yaw_damping)
+      x.yaw_damping->CY += y.yaw_damping->CY, x.yaw_damping->Cn += y.yaw_damping->Cn,
+          x.yaw_damping->Cl += y.yaw_damping->Cl;
+  }
+  for (std::size_t i = 0; i < a.cases.size(); ++i) {
+    CaseResult& x = a.cases[i];
+    const CaseResult& y = b.cases[i];
+    if (y.status != "ok") x.status = y.status;
+    x.message = JoinMessages(x.message, y.message, name);
+    x.CN += y.CN, x.CA += y.CA, x.CY += y.CY, x.CL += y.CL, x.CD += y.CD;
+    x.Cm += y.Cm, x.Cn += y.Cn, x.Cl += y.Cl;
+    x.CA_pressure += y.CA_pressure, x.CA_friction += y.CA_friction, x.CA_base += y.CA_base;
+    x.xcp = CentreOfPressure(ref, x.CN, x.Cm, x.xcp);
+    if (x.components.size() == y.components.size()) interleave(x.components, y.components);
+    for (std::size_t m = 0; m < x.motions.size() && m < y.motions.size(); ++m) {
+      auto& u = x.motions[m];
+      const auto& v = y.motions[m];
+      u.CN += v.CN, u.CA += v.CA, u.CY += v.CY, u.Cm += v.Cm, u.Cn += v.Cn, u.Cl += v.Cl;
+      if (u.component_Ch.size() == v.component_Ch.size()) interleave(u.component_Ch, v.component_Ch);
+    }
+    for (std::size_t r = 0; r < x.gaf.size() && r < y.gaf.size(); ++r)
+      for (std::size_t c = 0; c < x.gaf[r].size() && c < y.gaf[r].size(); ++c) x.gaf[r][c] += y.gaf[r][c];
+  }
+  AddWarnings(a, b.warnings);
+  return a;
+}
+
+}  // namespace
+
+RunResult RunSurfaceJob(const Job& job) {
+  if (job.body.kind != "none" || job.surfaces.size() != 1)
+    throw JobError(
+        fmt::format("{}: isolated lifting surfaces need [body] kind = \"none\" and one [[surface]] table", job.path));
+  const SurfaceSpec& s = job.surfaces.front();
+  engine::LoadReference ref;
+  ref.area = job.reference.area.value_or(s.count * s.Area());
+  ref.length = job.reference.length.value_or(s.MeanAerodynamicChord());
+  ref.moment_center = {job.reference.moment_center[0], job.reference.moment_center[1], job.reference.moment_center[2]};
+  if (s.count != 4) return RunPlane(job, s, ref, MakePlane(s));
+  // A cruciform: two planar wings, the second turned 90 deg in roll (job.cpp admits only what
+  // leaves them uncoupled: flat fins meeting at the axis, no deflection, no roll, no modes).
+  SurfaceSpec first = s, second = s;
+  first.count = second.count = 2;
+  second.roll_deg = s.roll_deg + 90;
+  SurfacePlane p1 = MakePlane(first), p2 = MakePlane(second);
+  p1.names = {s.name + "_1", s.name + "_3"};
+  p2.names = {s.name + "_2", s.name + "_4"};
+  return CruciformOf(RunPlane(job, first, ref, std::move(p1)), RunPlane(job, second, ref, std::move(p2)), ref, s.name);
 }
 
 }  // namespace hypan::batch

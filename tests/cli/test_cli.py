@@ -897,6 +897,46 @@ class Cli(unittest.TestCase):
                 '[flow]\nmach = [1.3, 6]\nalpha_deg = [0, 4]\n[reference]\nmoment_center = [0.5, 0, 0]\n')
         self.fuzz_job(base, 20261224, fuzz_trials(80))
 
+    def test_mutated_cruciform_jobs_and_surface_mode_files_never_crash_or_hang(self):
+        import random
+        base = ('[body]\nkind = "none"\n[[surface]]\nname = "f"\nroot_chord = 1\ntip_chord = 0.5\nspan = 0.7\n'
+                'count = 4\nroll_deg = 45\nchordwise_panels = 6\nspanwise_panels = 6\n'
+                '[flow]\nmach = [1.6, 6]\nalpha_deg = [0, 4]\nbeta_deg = 2\nk = 0.1\n'
+                '[motion]\nrigid = ["pitch", "yaw"]\n')
+        self.fuzz_job(base, 20261225, fuzz_trials(30))
+        # A surface's mode file with hostile numbers, rows dropped or cut: an answer or exit 2.
+        hostile = ["nan", "inf", "-inf", "1e308", "-1e308", "1e-320", "0", "x", "", "1,2"]
+        rows = [f"{x},{y},0,0,0,{y * y}" for x in (0, 0.5, 1) for y in (-1, -0.5, 0, 0.5, 1)]
+        rng = random.Random(20261226)
+        with tempfile.TemporaryDirectory() as d:
+            job = Path(d) / "w.toml"
+            job.write_text('[body]\nkind = "none"\n[[surface]]\nroot_chord = 1\nspan = 1\ncount = 2\n'
+                           'chordwise_panels = 4\nspanwise_panels = 4\n[flow]\nmach = 2\nalpha_deg = 2\nk = 0.2\n'
+                           '[motion]\nrigid = []\nmodes = [{name = "m", file = "m.csv"}]\n')
+            for trial in range(fuzz_trials(40)):
+                lines = ["x,y,z,dx,dy,dz"] + rows
+                for _ in range(rng.randint(1, 3)):
+                    i = rng.randrange(len(lines))
+                    fields = lines[i].split(",")
+                    op = rng.randrange(3)
+                    if op == 0:
+                        fields[rng.randrange(len(fields))] = rng.choice(hostile)
+                        lines[i] = ",".join(fields)
+                    elif op == 1:
+                        del lines[i]
+                    else:
+                        lines.insert(i, lines[i])
+                text = "\n".join(lines) + "\n"
+                if rng.random() < 0.1:
+                    text = text[:rng.randrange(len(text))]
+                (Path(d) / "m.csv").write_text(text)
+                p = run("run", str(job), "--json")
+                self.assertIn(p.returncode, (0, 2, 4), f"trial {trial}: {text!r}\n{p.stderr}")
+                if p.returncode in (0, 4):
+                    json.loads(p.stdout)
+                else:
+                    self.assertIn("m.csv", p.stderr, f"trial {trial}: {text!r}")
+
     def fuzz_job(self, base, seed, trials):
         import random
         hostile = ['0', '-1', '1e308', '-1e308', 'nan', 'inf', '1e-320', 'true', '"x"', '[]', '{}', '[1, "a"]',
@@ -1575,6 +1615,47 @@ class Cli(unittest.TestCase):
                 self.assertEqual(p.returncode, 2, name + p.stderr)
                 self.assertIn(words[name], p.stderr)
 
+    def test_a_cruciform_is_two_uncoupled_planar_wings(self):
+        # Four flat rectangles (chord 1, span 1 from the axis: two planar wings of aspect ratio 2)
+        # meeting at the axis. In linear theory a planar wing at incidence carries no sidewash on its
+        # plane of symmetry, so the perpendicular fins feel nothing: the cruciform's CN_alpha is the
+        # planar wing's (4/B)(1 - 1/(2BA)) on the two fins that lift, half of it on S_ref of all four
+        # (the default), at every roll angle (the planes share it as cos^2 + sin^2); sideways the
+        # same; its yaw is its pitch.
+        base = '[body]\nkind = "none"\n[[surface]]\nname = "fin"\nroot_chord = 1\nspan = 1\ncount = 4\n'
+        flow = ('[flow]\nmach = [2, 3]\nalpha_deg = [0, 2]\nbeta_deg = [0, 3]\nk = 0.1\n'
+                '[motion]\npivot = 0.5\nrigid = ["pitch", "plunge", "yaw", "side"]\n[method]\nmodel = "linear"\n')
+        rows = {}
+        for roll in (0, 30, 45):
+            p = run("run", self.write_job(base.replace("count = 4\n", f"count = 4\nroll_deg = {roll}\n") + flow),
+                    "--json")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            j = json.loads(p.stdout)
+            rows[roll] = {d["mach"]: d for d in j["derivatives"]}
+            for c in j["cases"]:
+                self.assertEqual(c["status"], "ok", c["message"])
+                self.assertEqual([f"fin_{i}" for i in range(1, 5)], list(c["components"]))
+                if roll == 0 and c["alpha_deg"] == 2 and c["beta_deg"] == 0:
+                    comps = c["components"]
+                    for name in ("fin_2", "fin_4"):  # the vertical fins carry nothing
+                        self.assertAlmostEqual(comps[name]["CN"], 0, places=12)
+                        self.assertAlmostEqual(comps[name]["CY"], 0, places=12)
+                    self.assertAlmostEqual(comps["fin_1"]["CN"], c["CN"] / 2, places=12)
+                    self.assertAlmostEqual(comps["fin_3"]["CN"], c["CN"] / 2, places=12)
+                    self.assertGreater(c["CN"], 0)
+        for mach in (2, 3):
+            B, A = math.sqrt(mach * mach - 1), 2
+            exact = 0.5 * (4 / B) * (1 - 1 / (2 * B * A))
+            d = rows[0][mach]
+            self.assertAlmostEqual(d["CN_alpha"] / exact, 1, delta=5e-3)  # 16 x 16 panels: 0.13-0.23 %
+            self.assertAlmostEqual(d["CY_beta"] / -d["CN_alpha"], 1, delta=1e-9)
+            self.assertAlmostEqual(d["Cnr_minus_Cnbetadot"] / d["Cmq_plus_Cmalphadot"], 1, delta=1e-9)
+            self.assertAlmostEqual(d["CYr_minus_CYbetadot"] / d["CNq_plus_CNalphadot"], 1, delta=1e-9)
+            self.assertLess(d["Cmq_plus_Cmalphadot"], 0)
+            for roll in (30, 45):
+                for key in ("CN_alpha", "Cm_alpha", "CY_beta", "Cn_beta", "Cmq_plus_Cmalphadot"):
+                    self.assertAlmostEqual(rows[roll][mach][key] / d[key], 1, delta=1e-9, msg=(roll, key))
+
     def test_the_example_wing_modes_are_what_their_script_writes(self):
         with tempfile.TemporaryDirectory() as d:
             p = subprocess.run([sys.executable, str(SOURCE / "python" / "examples" / "cantilever_wing_modes.py"), d],
@@ -1743,7 +1824,13 @@ class Cli(unittest.TestCase):
                 ('[body]\nkind = "none"\n' + flow, "needs [[surface]]"),
                 ('[body]\nkind = "cone"\nhalf_angle_deg = 10\n[[surface]]\nroot_chord = 1\nspan = 1\n' + flow,
                  "fin-body interference"),
-                (base + 'count = 4\n' + flow, "count > 2"),
+                (base + 'count = 3\n' + flow, "count = 3"),
+                (base + 'count = 4\nroot_offset = 0.5\n' + flow, "gap"),
+                (base + 'count = 4\nairfoil = "biconvex"\nthickness_ratio = 0.05\n' + flow, "thick fins"),
+                (base + 'count = 4\ndeflection_deg = 2\n' + flow, "deflected fins"),
+                (base + 'count = 4\n' + flow + 'k = 0.1\n[motion]\nrigid = ["pitch", "roll"]\n', "rolling cruciform"),
+                (base + 'count = 4\n' + flow + 'k = 0.1\n[motion]\nmodes = [{ name = "m1", file = "'
+                 + (SOURCE / "README.md").as_posix() + '" }]\n', "modes of a cruciform"),
                 (base + 'airfoil = "biconvex"\n' + flow, "needs thickness_ratio > 0"),
                 (base + 'thickness_ratio = 0.05\n' + flow, "needs a section"),
                 (base + flow + '[method]\ndisplacement = "effective-body"\n', "displacement"),
