@@ -593,10 +593,6 @@ void ParseSurfaces(const Reader& r, const toml::table& root, JobPurpose purpose,
       if (s.count == 4 && s.root_offset > 0)
         r.Fail(t.get("root_offset")->source(),
                "root_offset > 0 with count = 4 leaves a gap that only a body fills: not built yet");
-      if (s.count == 4 && s.thickness_ratio > 0)
-        r.Fail(t.get("thickness_ratio")->source(),
-               "thick fins of a cruciform are not built yet (each plane's thickness waves reach the other plane's "
-               "fins): flat fins with count = 4");
       if (s.count == 4 && s.deflection_deg != 0)
         r.Fail(t.get("deflection_deg")->source(),
                "deflected fins of a cruciform are not built yet (equal deflections roll it, which couples its two "

@@ -123,15 +123,21 @@ engine::Airfoil AirfoilOf(const std::string& name) {
 struct MachSolution {
   engine::LiftingSurfaceMesh mesh;
   std::vector<double> unit, deflection, thickness_cp, slope;
+  // A cruciform's: the Cp the other wing's thickness puts on this one's quads, the same on both
+  // sides (the other wing has this one's layout); empty otherwise.
+  std::vector<double> induced_cp;
 };
 
-MachSolution SolveMach(const SurfacePlane& p, const SurfaceSpec& s, double mach) {
+MachSolution SolveMach(const SurfacePlane& p, const SurfaceSpec& s, double mach, bool cruciform) {
   MachSolution ms;
   ms.mesh = engine::MeshPlanform(p.planform, mach, {s.chordwise_panels, s.spanwise_panels});
   const std::size_t n = ms.mesh.surface.size();
   ms.slope = engine::SectionSlopes(p.planform, ms.mesh, AirfoilOf(s.airfoil), s.thickness_ratio);
   ms.thickness_cp =
       s.thickness_ratio > 0 ? engine::SolvePlanarThickness(ms.mesh, ms.slope) : std::vector<double>(n, 0.0);
+  // The other wing's points (x, s) lie at y = 0, height |s| in this wing's frame.
+  if (cruciform && s.thickness_ratio > 0)
+    ms.induced_cp = engine::PlanarThicknessCpOff(ms.mesh, ms.slope, ms.mesh, 0, 1);
   ms.unit = engine::SolvePlanarLifting(ms.mesh, std::vector<double>(n, 1.0)).delta_cp;
   if (s.count == 2 && s.deflection_deg != 0) {
     std::vector<double> pattern(n);
@@ -266,6 +272,7 @@ struct SurfaceRun {
   double delta;    // deflection [rad]
   std::optional<engine::FlightCondition> flight;  // [flow]'s, for the skin friction
   std::vector<SurfaceMode> modes;                 // [motion] modes, in the job's order
+  bool cruciform = false;                         // one wing of a cruciform (count = 4)
 };
 
 // Each surface quad's incidence along the plane's normal: the free stream's and its surface's
@@ -291,7 +298,7 @@ DerivativeRow SolveRow(const SurfaceRun& run, double mach, double k, MachSolutio
                                        "angle (1 as the angle -> 0)"
                                      : "model = \"linear\": linear supersonic lifting-surface theory"});
   try {
-    ms = SolveMach(run.plane, run.s, mach);
+    ms = SolveMach(run.plane, run.s, mach, run.cruciform);
     // Every derivative at α = β = 0, δ = 0: the correction's linearization there (ratio 1 and gain
     // 0 on a flat plate; a thick section's sides turn by its slopes).
     const std::vector<double> zero(ms.unit.size(), 0.0);
@@ -366,8 +373,10 @@ void SteadyLoads(const SurfaceRun& run, const MachSolution& ms, double mach, con
   std::vector<double> cp_lower(normal.size()), cp_upper(normal.size());
   for (std::size_t i = 0; i < normal.size(); ++i) {
     const double lift = a_free * ms.unit[i] + a_deflection * ms.deflection[i];
-    cp_lower[i] = ratios.lower[i] * (ms.thickness_cp[i] + 0.5 * lift);
-    cp_upper[i] = ratios.upper[i] * (ms.thickness_cp[i] - 0.5 * lift);
+    // A cruciform's other wing adds its thickness pressure to both sides, as linear theory has it.
+    const double induced = ms.induced_cp.empty() ? 0.0 : ms.induced_cp[i];
+    cp_lower[i] = ratios.lower[i] * (ms.thickness_cp[i] + 0.5 * lift) + induced;
+    cp_upper[i] = ratios.upper[i] * (ms.thickness_cp[i] - 0.5 * lift) + induced;
     normal[i] = cp_lower[i] - cp_upper[i];
     axial[i] = (cp_lower[i] + cp_upper[i]) * ms.slope[i];
   }
@@ -449,9 +458,10 @@ void MotionLoads(const SurfaceRun& run, const MachSolution& ms, const std::vecto
 }
 
 // The cases of one planar table (one or two surfaces in one plane), on the job's reference.
-RunResult RunPlane(const Job& job, const SurfaceSpec& s, const engine::LoadReference& ref, SurfacePlane plane) {
-  SurfaceRun run{job,          s, std::move(plane), ref, job.method.model == "unified", s.deflection_deg * kDeg,
-                 std::nullopt, {}};
+RunResult RunPlane(const Job& job, const SurfaceSpec& s, const engine::LoadReference& ref, SurfacePlane plane,
+                   bool cruciform = false) {
+  SurfaceRun run{job,          s,  std::move(plane), ref, job.method.model == "unified", s.deflection_deg * kDeg,
+                 std::nullopt, {}, cruciform};
   if (job.flow.flight.Viscous()) run.flight = FlightConditionOf(job.flow.flight);
   if (job.Unsteady())
     for (const ModeSpec& m : job.motion.modes)
@@ -583,14 +593,16 @@ RunResult RunSurfaceJob(const Job& job) {
   ref.moment_center = {job.reference.moment_center[0], job.reference.moment_center[1], job.reference.moment_center[2]};
   if (s.count != 4) return RunPlane(job, s, ref, MakePlane(s));
   // A cruciform: two planar wings, the second turned 90 deg in roll (job.cpp admits only what
-  // leaves them uncoupled: flat fins meeting at the axis, no deflection, no roll, no modes).
+  // leaves their lifting flows uncoupled: fins meeting at the axis, no deflection, no roll, no
+  // modes); their thickness waves cross (MachSolution::induced_cp).
   SurfaceSpec first = s, second = s;
   first.count = second.count = 2;
   second.roll_deg = s.roll_deg + 90;
   SurfacePlane p1 = MakePlane(first), p2 = MakePlane(second);
   p1.names = {s.name + "_1", s.name + "_3"};
   p2.names = {s.name + "_2", s.name + "_4"};
-  return CruciformOf(RunPlane(job, first, ref, std::move(p1)), RunPlane(job, second, ref, std::move(p2)), ref, s.name);
+  return CruciformOf(RunPlane(job, first, ref, std::move(p1), true), RunPlane(job, second, ref, std::move(p2), true),
+                     ref, s.name);
 }
 
 }  // namespace hypan::batch

@@ -1656,6 +1656,47 @@ class Cli(unittest.TestCase):
                 for key in ("CN_alpha", "Cm_alpha", "CY_beta", "Cn_beta", "Cmq_plus_Cmalphadot"):
                     self.assertAlmostEqual(rows[roll][mach][key] / d[key], 1, delta=1e-9, msg=(roll, key))
 
+    def test_a_thick_cruciforms_fins_meet_each_others_waves(self):
+        # Each wing's thickness waves cross the other's fins (the same Cp on both of their sides,
+        # checked against the two-dimensional waves in LiftingSurface.ThicknessPressureOffThePlane*).
+        # Double wedge, tau = 0.05, chord 1, M 2, linear theory.
+        from scipy.integrate import quad
+        fin = ('[body]\nkind = "none"\n[[surface]]\nname = "f"\nroot_chord = 1\nspan = SPAN\ncount = COUNT\n'
+               'airfoil = "double-wedge"\nthickness_ratio = 0.05\n[flow]\nmach = 2\nalpha_deg = [0, 3]\n'
+               '[method]\nmodel = "linear"\n[reference]\narea = 4\nlength = 1\n')
+
+        def interference(span):  # per fin, CA on S_ref = 4 times 4 / 4 fins; and the cases
+            cases = {}
+            for count in (2, 4):
+                p = run("run", self.write_job(fin.replace("COUNT", str(count)).replace("SPAN", str(span))), "--json")
+                self.assertEqual(p.returncode, 0, p.stderr)
+                cases[count] = json.loads(p.stdout)["cases"]
+            for two, four in zip(cases[2], cases[4]):
+                self.assertAlmostEqual(four["CN"], two["CN"], places=12)  # the waves load no fin
+            return [four["CA"] - 2 * two["CA"] for two, four in zip(cases[2], cases[4])]
+        # Fins longer than c/B: the whole crossing is two-dimensional, and its wave drag is the
+        # integral over the gap d = B z of the autocorrelation of the section's slope,
+        # (1/2)(int h' dx)^2 = 0 for a closed section (measured 2.3e-6 against CA 5.8e-3).
+        for d in interference(1):
+            self.assertLess(abs(d), 1e-5)
+        # Fins of span 0.3 < c/B: the tips cut the crossing short and it adds drag. Reference: the
+        # source sheet's potential at (x, 0, z), phi/U = -(1/pi) int h'(xi) (2/B) asin(min(1, s B/A)) dxi,
+        # A^2 = (x - xi)^2 - B^2 z^2 (the span integral done exactly), and per fin, both sides,
+        # 2 int_0^s -2 tau (2 phi(1/2, z) - phi(1, z)) dz (by parts over the double wedge's two
+        # slopes). Measured within 8e-5 of it (+41 % on the two wings' own wave drag).
+        B, tau, s = math.sqrt(3), 0.05, 0.3
+
+        def phi(x, z):
+            top = min(1.0, x - B * z)
+            if top <= 0:
+                return 0.0
+            f = lambda xi: (tau if xi < 0.5 else -tau) * (2 / B) * math.asin(
+                min(1.0, s * B / math.sqrt(max((x - xi) ** 2 - (B * z) ** 2, 1e-300))))
+            return -quad(f, 0, top, points=[0.5] if top > 0.5 else None, limit=200)[0] / math.pi
+        exact = quad(lambda z: 2 * (-2 * tau) * (2 * phi(0.5, z) - phi(1.0, z)), 0, s, limit=200)[0]
+        for d in interference(s):
+            self.assertAlmostEqual(d / exact, 1, delta=2e-3)  # 16 x 16 panels per fin
+
     def test_the_example_wing_modes_are_what_their_script_writes(self):
         with tempfile.TemporaryDirectory() as d:
             p = subprocess.run([sys.executable, str(SOURCE / "python" / "examples" / "cantilever_wing_modes.py"), d],
@@ -1826,7 +1867,6 @@ class Cli(unittest.TestCase):
                  "fin-body interference"),
                 (base + 'count = 3\n' + flow, "count = 3"),
                 (base + 'count = 4\nroot_offset = 0.5\n' + flow, "gap"),
-                (base + 'count = 4\nairfoil = "biconvex"\nthickness_ratio = 0.05\n' + flow, "thick fins"),
                 (base + 'count = 4\ndeflection_deg = 2\n' + flow, "deflected fins"),
                 (base + 'count = 4\n' + flow + 'k = 0.1\n[motion]\nrigid = ["pitch", "roll"]\n', "rolling cruciform"),
                 (base + 'count = 4\n' + flow + 'k = 0.1\n[motion]\nmodes = [{ name = "m1", file = "'

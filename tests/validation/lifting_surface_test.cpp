@@ -319,6 +319,33 @@ TEST(LiftingSurface, SplinedCamberModeAgainstTheExactOscillatingAirfoil) {
   EXPECT_LT(fine.worst, 0.5 * coarse.worst);
 }
 
+// The thickness sources' pressure off their plane, on a perpendicular surface through their root
+// (a cruciform's other wing). A double wedge, τ = 0.05, on a rectangle of chord 1 and semi-span 2
+// at M 2: the upstream Mach cone of any point (x ≤ 1, y = 0, z) reaches only |y| ≤ x/β < 2, clear of
+// the tips, so the field there is the two-dimensional wedge's carried along its Mach waves,
+// Cp(x, z) = (2/β) h'(x − βz), whose mean along a target quad's mid-line (z = |s|) is
+// (2/β)(h(x_b − βz) − h(x_a − βz))/(x_b − x_a). With w constant on quads whose edges hold the
+// section's ridge, the 3-D integral of that sheet is this exactly.
+TEST(LiftingSurface, ThicknessPressureOffThePlaneIsTheWedgesWaves) {
+  const double mach = 2, B = std::sqrt(3.0), tau = 0.05;
+  const Planform wing = MirroredWing({1, 1, 2, 0, 0});
+  const LiftingSurfaceMesh m = MeshPlanform(wing, mach, {16, 16});
+  const std::vector<double> slope = SectionSlopes(wing, m, Airfoil::kDoubleWedge, tau);
+  const std::vector<double> cp = PlanarThicknessCpOff(m, slope, m, 0, 1);
+  auto h = [&](double x) { return x <= 0 || x >= 1 ? 0.0 : tau * std::min(x, 1 - x); };
+  double worst = 0;
+  int loaded = 0;
+  for (std::size_t i = 0; i < m.surface.size(); ++i) {
+    const StripQuad& q = m.surface[i];
+    const double z = std::abs(0.5 * (q.y0 + q.y1)), xa = 0.5 * (q.xa0 + q.xa1), xb = 0.5 * (q.xb0 + q.xb1);
+    const double exact = (2 / B) * (h(xb - B * z) - h(xa - B * z)) / (xb - xa);
+    if (std::abs(exact) > 0.1 * tau) ++loaded;
+    worst = std::max(worst, std::abs(cp[i] - exact) / (2 * tau / B));
+  }
+  EXPECT_GE(loaded, 40);  // the waves cross a good part of the other wing (50 of 512 quads)
+  EXPECT_LT(worst, 1e-9);
+}
+
 // The correction on a swept supersonic edge. Between the leading edge and the Mach cones of the
 // planform's corners an infinite swept plate's exact flow is the two-dimensional one normal to the
 // edge (sweep independence): ΔCp = cos²Λ ΔCp_n(M cos Λ, atan(tan α / cos Λ)), the exact plate of

@@ -101,13 +101,14 @@ void AddSideDiaphragm(const Planform& p, double B, const PlanformStation& end, d
 }
 
 // Calls f(a, b, c, p) for the quad's two triangles (a0 b0 b1, a0 b1 a1; a zero-area one left
-// out) with P in the plane, unless P's upstream Mach cone cannot reach the quad (quick reject).
+// out) with P at height pz above the plane, unless P's upstream Mach cone cannot reach the quad
+// (quick reject).
 template <class F>
-void ForEachTriangle(const StripQuad& q, double px, double py, double B, F&& f) {
+void ForEachTriangle(const StripQuad& q, double px, double py, double B, F&& f, double pz = 0) {
   if (std::min(q.xa0, q.xa1) >= px) return;
   const double dy = std::max({q.y0 - py, 0.0, py - q.y1});
-  if (px - std::min(q.xa0, q.xa1) < B * dy) return;
-  const Point3 a0{q.xa0, q.y0, 0}, b0{q.xb0, q.y0, 0}, b1{q.xb1, q.y1, 0}, a1{q.xa1, q.y1, 0}, p{px, py, 0};
+  if (px - std::min(q.xa0, q.xa1) < B * std::hypot(dy, pz)) return;
+  const Point3 a0{q.xa0, q.y0, 0}, b0{q.xb0, q.y0, 0}, b1{q.xb1, q.y1, 0}, a1{q.xa1, q.y1, 0}, p{px, py, pz};
   const double tiny = 1e-13 * (q.y1 - q.y0) * (q.y1 - q.y0);
   for (const auto& [a, b, c] : {std::array{a0, b0, b1}, std::array{a0, b1, a1}}) {
     const double twice_area = std::abs((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
@@ -115,12 +116,15 @@ void ForEachTriangle(const StripQuad& q, double px, double py, double B, F&& f) 
   }
 }
 
-// H1 = ∫∫ dS/R of the quad's part in P's upstream Mach cone (P in the plane).
-double QuadH1(const StripQuad& q, double px, double py, double B) {
+// H1 = ∫∫ dS/R of the quad's part in P's upstream Mach cone (P at height pz above the plane).
+double QuadH1(const StripQuad& q, double px, double py, double B, double pz = 0) {
   double h1 = 0;
-  ForEachTriangle(q, px, py, B, [&](const Point3& a, const Point3& b, const Point3& c, const Point3& p) {
-    h1 += kernels::SupersonicTriangleInfluence(a, b, c, p, B).H1;
-  });
+  ForEachTriangle(
+      q, px, py, B,
+      [&](const Point3& a, const Point3& b, const Point3& c, const Point3& p) {
+        h1 += kernels::SupersonicTriangleInfluence(a, b, c, p, B).H1;
+      },
+      pz);
   return h1;
 }
 
@@ -141,12 +145,13 @@ double QuadPsi(const StripQuad& q, double px, double py, double B, double mu,
   return psi;
 }
 
-// φ/U at (x, y) in the plane, z = 0+, from the incidences a = -w/U of both sets of quads.
+// φ/U at (x, y, z ≥ 0), z = 0+ on the plane, from the incidences a = -w/U of both sets of quads
+// (the upper side's source sheet: the same integral off the plane).
 double Potential(const LiftingSurfaceMesh& m, const std::vector<double>& a_surface,
-                 const std::vector<double>& a_diaphragm, double x, double y) {
+                 const std::vector<double>& a_diaphragm, double x, double y, double z = 0) {
   double sum = 0;
-  for (std::size_t j = 0; j < m.surface.size(); ++j) sum += a_surface[j] * QuadH1(m.surface[j], x, y, m.B);
-  for (std::size_t j = 0; j < m.diaphragm.size(); ++j) sum += a_diaphragm[j] * QuadH1(m.diaphragm[j], x, y, m.B);
+  for (std::size_t j = 0; j < m.surface.size(); ++j) sum += a_surface[j] * QuadH1(m.surface[j], x, y, m.B, z);
+  for (std::size_t j = 0; j < m.diaphragm.size(); ++j) sum += a_diaphragm[j] * QuadH1(m.diaphragm[j], x, y, m.B, z);
   return sum / std::numbers::pi;
 }
 
@@ -259,6 +264,22 @@ std::vector<std::complex<double>> SolvePlanarLiftingHarmonic(const LiftingSurfac
     out[i] = 4.0 * ((pb - pa) / (xb - xa) + C(0, k) * mean);
   }
   return out;
+}
+
+std::vector<double> PlanarThicknessCpOff(const LiftingSurfaceMesh& m, const std::vector<double>& slope,
+                                         const LiftingSurfaceMesh& target, double span_y, double span_z) {
+  if (slope.size() != m.surface.size())
+    throw InputError("slope", fmt::format("{} slopes for {} surface quads", slope.size(), m.surface.size()));
+  std::vector<double> a(slope.size());
+  for (std::size_t i = 0; i < a.size(); ++i) a[i] = -slope[i];
+  const std::vector<double> none(m.diaphragm.size(), 0.0);
+  std::vector<double> phi_a, phi_b;
+  EdgeValues(
+      target, [&](double x, double s) { return Potential(m, a, none, x, s * span_y, std::abs(s * span_z)); }, phi_a,
+      phi_b);
+  std::vector<double> cp = MidlineDerivative(target, phi_a, phi_b);
+  for (double& c : cp) c *= -2;
+  return cp;
 }
 
 std::vector<double> SolvePlanarThickness(const LiftingSurfaceMesh& m, const std::vector<double>& slope) {

@@ -104,6 +104,14 @@ std::vector<std::complex<double>> SolvePlanarLiftingHarmonic(const LiftingSurfac
 // enters. Linear in the slopes.
 std::vector<double> SolvePlanarThickness(const LiftingSurfaceMesh& mesh, const std::vector<double>& slope);
 
+// The same sources' Cp off the plane, on the quads of another surface `target` (its own layout; a
+// point at span position s of it lies at y = s·span_y, height |s·span_z| in this plane's frame):
+// the source sheet's potential is the same integral off the plane, even in z, so the Cp of each
+// target quad is −2 φ_x/U from its edge potentials as in the plane. For surfaces meeting this
+// plane at an angle (a cruciform's other wing: span_y = 0, span_z = 1).
+std::vector<double> PlanarThicknessCpOff(const LiftingSurfaceMesh& mesh, const std::vector<double>& slope,
+                                         const LiftingSurfaceMesh& target, double span_y, double span_z);
+
 // Sections, half-thickness h over the local chord c at x̄ = (x − x_le)/c, thickness ratio τ:
 // double wedge h = τ c min(x̄, 1 − x̄); biconvex (parabolic arcs) h = 2 τ c x̄ (1 − x̄).
 enum class Airfoil { kFlat, kDoubleWedge, kBiconvex };
