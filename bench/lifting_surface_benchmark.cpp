@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 
 #include "hypan/engine/lifting/planar_lifting_surface.h"
+#include "hypan/engine/lifting/surface_mode.h"
 
 namespace {
 
@@ -37,6 +38,64 @@ BENCHMARK(BM_PlanarWing)
     ->Args({16, 1})
     ->Args({32, 0})
     ->Args({32, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+}  // namespace
+
+namespace {
+
+using namespace hypan::engine;
+
+// A cruciform's thickness waves (PlanarThicknessCpOff, the other wing's sources at this wing's
+// edge points off their plane) against the wing's own thickness problem (SolvePlanarThickness):
+// the same sums, so about the same cost. Arg: n.
+void BM_CruciformThickness(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const bool crossing = state.range(1) != 0;
+  const Planform wing = MirroredWing({1, 1, 1, 0, 0});
+  const LiftingSurfaceMesh m = MeshPlanform(wing, 2.0, {n, n});
+  const std::vector<double> slope = SectionSlopes(wing, m, Airfoil::kDoubleWedge, 0.05);
+  for (auto _ : state) {
+    if (crossing)
+      benchmark::DoNotOptimize(PlanarThicknessCpOff(m, slope, m, 0, 1));
+    else
+      benchmark::DoNotOptimize(SolvePlanarThickness(m, slope));
+  }
+}
+BENCHMARK(BM_CruciformThickness)
+    ->ArgNames({"n", "crossing"})
+    ->Args({16, 0})
+    ->Args({16, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+// A mode given at points (engine/lifting/surface_mode.h): the plate spline's fit (a dense solve
+// of the points) and its value and slope at a 16 x 16 wing's quads. Arg: the points.
+void BM_SurfaceModeSpline(benchmark::State& state) {
+  const int side = static_cast<int>(state.range(0));
+  PointMode mode;
+  mode.file = "bench";
+  for (int i = 0; i < side; ++i)
+    for (int j = 0; j < side; ++j) {
+      const double x = double(i) / (side - 1), y = -1 + 2.0 * j / (side - 1);
+      mode.point.emplace_back(x, y, 0.0), mode.displacement.emplace_back(0.0, 0.0, y * y * (1 + 0.1 * x));
+      mode.line.push_back(static_cast<int>(mode.point.size()));
+    }
+  const Planform wing = MirroredWing({1, 1, 1, 0, 0});
+  const LiftingSurfaceMesh m = MeshPlanform(wing, 2.0, {16, 16});
+  for (auto _ : state) {
+    const PlaneModeSpline spline(mode, wing, {0, 1, 0}, {0, 0, 1}, "bench");
+    benchmark::DoNotOptimize(spline.On(m));
+  }
+  state.counters["points"] = static_cast<double>(mode.point.size());
+}
+BENCHMARK(BM_SurfaceModeSpline)
+    ->ArgNames({"side"})
+    ->Arg(10)
+    ->Arg(30)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
