@@ -895,11 +895,22 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
         const auto file = t ? t->get_as<std::string>("file") : nullptr;
         if (!name || !file) r.Fail(e.source(), "a mode needs name = \"...\" and file = \"...\"");
         for (const auto& [key, _] : *t)
-          if (key.str() != "name" && key.str() != "file")
-            r.Fail(key.source(), fmt::format("unknown key '{}' in a mode (name, file)", key.str()));
+          if (key.str() != "name" && key.str() != "file" && key.str() != "grids")
+            r.Fail(key.source(), fmt::format("unknown key '{}' in a mode (name, file, grids)", key.str()));
         const std::filesystem::path path(name ? file->get() : std::string());
-        ModeSpec m{name->get(), (path.is_relative() ? r.folder() / path : path).string()};
+        ModeSpec m{name->get(), (path.is_relative() ? r.folder() / path : path).string(), ""};
         if (!std::filesystem::exists(m.file)) r.Fail(file->source(), fmt::format("mode file '{}' not found", m.file));
+        if (const auto* g = t->get("grids")) {
+          const auto v = g->value<std::string>();
+          if (!v || v->empty()) r.Fail(g->source(), "'grids' must be the path of a Nastran bulk-data file");
+          if (job.body.kind != "none")
+            r.Fail(g->source(),
+                   "'grids' gives a lifting surface's structural points: a body's mode is given at "
+                   "its mesh vertices");
+          const std::filesystem::path gp(*v);
+          m.grids = (gp.is_relative() ? r.folder() / gp : gp).string();
+          if (!std::filesystem::exists(m.grids)) r.Fail(g->source(), fmt::format("grids file '{}' not found", m.grids));
+        }
         for (const auto& other : job.motion.modes)
           if (other.name == m.name) r.Fail(name->source(), fmt::format("mode '{}' given twice", m.name));
         for (const auto& rigid : job.motion.rigid)

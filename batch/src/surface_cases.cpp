@@ -465,8 +465,10 @@ RunResult RunPlane(const Job& job, const SurfaceSpec& s, const engine::LoadRefer
   if (job.flow.flight.Viscous()) run.flight = FlightConditionOf(job.flow.flight);
   if (job.Unsteady())
     for (const ModeSpec& m : job.motion.modes)
-      run.modes.push_back({m.name, engine::PlaneModeSpline(engine::ReadPointModeFile(m.file), run.plane.planform,
-                                                           run.plane.span_dir, run.plane.normal, s.name)});
+      run.modes.push_back(
+          {m.name, engine::PlaneModeSpline(
+                       m.grids.empty() ? engine::ReadPointModeFile(m.file) : engine::ReadGridMode(m.file, m.grids),
+                       run.plane.planform, run.plane.span_dir, run.plane.normal, s.name)});
   RunResult out;
   out.reference_area = ref.area;
   out.reference_length = ref.length;

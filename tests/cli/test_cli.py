@@ -1598,6 +1598,47 @@ class Cli(unittest.TestCase):
             self.assertEqual(p.returncode, 0, p.stderr)
             pairs = {"yaw": "my"}
             check(json.loads(p.stdout)["cases"])
+            # A structural model's form: the GRID cards of a Nastran bulk-data file (small and free
+            # field; its other cards skipped) and a punch eigenvector table keyed by grid id, with a
+            # grid of another part (999) that the table holds and the bdf does not.
+            bulk = ["SOL 103", "CEND", "BEGIN BULK", "PSHELL  1       1       0.01", "MAT1    1       7.e10"]
+            table = ["$TITLE   = WING MODES", "$EIGENVECTOR", "$EIGENVALUE =  1.0  MODE = 1"]
+            for gid, (x, y, z) in enumerate(scattered, start=1):
+                bulk.append(f"GRID,{gid},,{x:.10g},{y:.10g},{z:.10g}" if gid % 2 else
+                            f"GRID    {gid:<8d}{'':8s}{x:<8.5f}{y:<8.5f}{z:<8.1f}")
+                px, py, pz = (round(x, 5), round(y, 5), z) if gid % 2 == 0 else (x, y, z)
+                table.append(f"{gid:10d}       G   {pz:18.10E}{0.0:18.10E}{-(px - pivot):18.10E}{2 * gid - 1:8d}")
+                table.append(f"-CONT-                 {0.0:18.10E}{1.0:18.10E}{0.0:18.10E}{2 * gid:8d}")
+            table.append(f"{999:10d}       G   {1.0:18.10E}{2.0:18.10E}{3.0:18.10E}{999:8d}")
+            bulk.append("CQUAD4  1       1       1       2       3       4")
+            bulk.append("ENDDATA")
+            (Path(d) / "wing.bdf").write_text("\n".join(bulk) + "\n")
+            (Path(d) / "modes.pch").write_text("\n".join(table) + "\n")
+            job.write_text(wing + f'[motion]\npivot = {pivot}\nrigid = ["pitch"]\n'
+                           'modes = [{name = "np", file = "modes.pch", grids = "wing.bdf"}]\n')
+            p = run("run", str(job), "--json")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            pairs = {"pitch": "np"}
+            check(json.loads(p.stdout)["cases"])
+            # A grid of the bdf without a displacement, another coordinate system, large field, or
+            # grids on a body: exit 2 with the file and line.
+            for edit, words in [(lambda t: t.replace("ENDDATA", "GRID,500,,0.5,0.5,0\nENDDATA"),
+                                 "wing.bdf:" + str(len(bulk)) + ": GRID 500 has no displacement in"),
+                                (lambda t: t.replace("GRID,1,,", "GRID,1,2,"), "coordinate system CP='2'"),
+                                (lambda t: t.replace("ENDDATA", "GRID,501,,0.5,0.5,0,3\nENDDATA"), "CD='3'"),
+                                (lambda t: t.replace("ENDDATA", "GRID*   502\nENDDATA"), "GRID* cards")]:
+                (Path(d) / "bad.bdf").write_text(edit("\n".join(bulk) + "\n"))
+                job.write_text(wing + '[motion]\nrigid = ["pitch"]\n'
+                               'modes = [{name = "np", file = "modes.pch", grids = "bad.bdf"}]\n')
+                p = run("run", str(job))
+                self.assertEqual(p.returncode, 2, words + p.stderr)
+                self.assertIn("bad.bdf", p.stderr)
+                self.assertIn(words.replace("wing.bdf", "bad.bdf"), p.stderr)
+            job.write_text('[body]\nkind = "cone"\nhalf_angle_deg = 10\n[flow]\nmach = 2\nk = 0.1\n'
+                           '[motion]\nmodes = [{name = "np", file = "modes.pch", grids = "wing.bdf"}]\n')
+            p = run("run", str(job))
+            self.assertEqual(p.returncode, 2, p.stderr)
+            self.assertRegex(p.stderr, r"w\.toml:\d+:\d+: .*'grids' gives a lifting surface's structural points")
             # Points that cannot carry a spline, or a file that is not one: exit 2, the file named.
             bad = {"four.csv": "0,0,0,1\n1,0,0,1\n0,1,0,1\n",
                    "nan.csv": "0,0,0,0,0,1\n1,0,0,0,0,nan\n0,1,0,0,0,1\n",

@@ -299,6 +299,39 @@ TEST_F(MeshIo, NastranShortFormRealsAndBlankPid) {
   EXPECT_EQ(m.component_names, std::vector<std::string>{"pid7"});  // blank PID = EID
 }
 
+// A structural model's GRID cards alone (the points of a lifting surface's mode): the cards the
+// mesh reader refuses (CBAR, large-field cards other than GRID*) are skipped, the grids kept in the
+// file's order with their lines; another CD system, GRID* and a file without grids are refused.
+TEST_F(MeshIo, NastranGridsOfAStructuralModel) {
+  std::string d = "SOL 103\nCEND\nBEGIN BULK\n";
+  d += Small({"GRID", "7", "", "1.-3", "-2.5+2", "7.D1"});
+  d += "GRID,3,,+1.5E+1,-.5,2\n";
+  d += Small({"CBAR", "1", "1", "7", "3", "0.", "0.", "1."});
+  d += "CQUAD4* 1               1               7               3\n";
+  d += "GRID,4,0,1,2,3,0\n";
+  const std::vector<NastranGrid> g = ReadNastranGrids(Write("model.bdf", d + "ENDDATA\n"));
+  ASSERT_EQ(g.size(), 3u);
+  EXPECT_EQ(g[0].id, 7);
+  EXPECT_EQ(g[0].x, Eigen::Vector3d(1e-3, -250, 70));
+  EXPECT_EQ(g[0].line, 4u);
+  EXPECT_EQ(g[1].id, 3);
+  EXPECT_EQ(g[1].x, Eigen::Vector3d(15, -0.5, 2));
+  EXPECT_EQ(g[2].id, 4);
+  auto message = [&](const std::string& deck) {
+    try {
+      ReadNastranGrids(Write("bad.bdf", deck));
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(message(d + "GRID,5,,0,0,0,2\n").find("bad.bdf: line 9: GRID 5: displacement coordinate system CD='2'"),
+            std::string::npos);
+  EXPECT_NE(message(d + "GRID*   6\n").find("GRID* cards are not supported"), std::string::npos);
+  EXPECT_NE(message("BEGIN BULK\nCBAR,1,1,7,3\n").find("no GRID cards"), std::string::npos);
+  EXPECT_NE(message(d + "GRID,3,,0,0,0\n").find("duplicate GRID 3"), std::string::npos);
+}
+
 TEST_F(MeshIo, FormatNamesAndExtensions) {
   EXPECT_EQ(FormatFromName("STL"), MeshFormat::kStl);
   EXPECT_EQ(FormatFromName("tri"), MeshFormat::kCart3dTri);

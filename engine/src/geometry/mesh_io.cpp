@@ -404,9 +404,26 @@ std::optional<double> NastranReal(std::string_view s) {
 
 class NastranReader {
  public:
-  NastranReader(const std::string& path, std::string_view text) : path_(path), text_(text) {}
+  // grids_only: the GRID cards alone (a structural model's points), every other card skipped.
+  NastranReader(const std::string& path, std::string_view text, bool grids_only = false)
+      : path_(path), text_(text), grids_only_(grids_only) {}
 
   SurfaceMesh Read() {
+    Parse();
+    return Build();
+  }
+
+  std::vector<NastranGrid> ReadGrids() {
+    Parse();
+    std::vector<NastranGrid> out;
+    for (const auto& [id, index] : grid_index_)
+      out.push_back({id, coords_[static_cast<std::size_t>(index)], grid_lines_[static_cast<std::size_t>(index)]});
+    std::sort(out.begin(), out.end(), [](const NastranGrid& a, const NastranGrid& b) { return a.line < b.line; });
+    return out;
+  }
+
+ private:
+  void Parse() {
     std::vector<std::string_view> lines;
     for (std::size_t start = 0; start <= text_.size();) {
       const std::size_t nl = text_.find('\n', start);
@@ -428,10 +445,8 @@ class NastranReader {
       if (Upper(trimmed).starts_with("ENDDATA")) break;
       Card(lines[i], i + 1);
     }
-    return Build();
   }
 
- private:
   [[noreturn]] void Bad(std::size_t line, const std::string& what) { Fail(path_, Line(line), what); }
 
   void Card(std::string_view text, std::size_t line) {
@@ -445,6 +460,14 @@ class NastranReader {
     }
     have_card_ = true;
     const std::string name = Upper(first.substr(0, first.find(' ')));
+    if (grids_only_) {
+      if (name == "GRID*") Bad(line, "large-field GRID* cards are not supported (use small or free field)");
+      if (name == "GRID") {
+        if (Upper(first) != name) Bad(line, fmt::format("malformed GRID card: the name field is {}", Quote(first)));
+        Grid(f, line);
+      }
+      return;
+    }
     if (name.ends_with('*'))
       Bad(line, fmt::format("large-field card {} is not supported (use small or free field)", Quote(name)));
     if (name == "GRID" || name == "CTRIA3" || name == "CQUAD4") {
@@ -485,9 +508,16 @@ class NastranReader {
       if (!v) Bad(line, fmt::format("GRID {}: X{} = {} is not a finite number", id, k + 1, Quote(t)));
       p[k] = *v;
     }
+    // A structural model's displacements are in each grid's CD system: only the basic one is read.
+    const std::string_view cd = Field(f, 6);
+    if (grids_only_ && !cd.empty() && ParseInt(cd) != 0)
+      Bad(line, fmt::format("GRID {}: displacement coordinate system CD={} is not supported (only the basic system, "
+                            "CD blank or 0)",
+                            id, Quote(cd)));
     if (!grid_index_.emplace(id, static_cast<int>(coords_.size())).second)
       Bad(line, fmt::format("duplicate GRID {}", id));
     coords_.push_back(p);
+    grid_lines_.push_back(line);
   }
 
   // CTRIA3 / CQUAD4 EID PID G1 .. Gn; a blank PID defaults to the EID (Nastran rule). Grids may
@@ -522,10 +552,12 @@ class NastranReader {
 
   const std::string& path_;
   std::string_view text_;
+  bool grids_only_ = false;
   bool have_card_ = false;
   std::unordered_map<long long, int> grid_index_;
   std::unordered_set<long long> element_ids_;
   std::vector<Eigen::Vector3d> coords_;
+  std::vector<std::size_t> grid_lines_;
   std::vector<NastranElement> elements_;
 };
 
@@ -707,6 +739,14 @@ SurfaceMesh ReadMesh(const std::string& path, MeshFormat format, double weld_tol
   }
   Finish(path, mesh, weld_tolerance_relative);
   return mesh;
+}
+
+std::vector<NastranGrid> ReadNastranGrids(const std::string& path) {
+  const std::string data = ReadFile(path);
+  if (data.empty()) Fail(path, "", "file is empty");
+  std::vector<NastranGrid> grids = NastranReader(path, data, true).ReadGrids();
+  if (grids.empty()) Fail(path, "", "the file holds no GRID cards");
+  return grids;
 }
 
 void WriteStl(const SurfaceMesh& mesh, const std::string& path, bool binary) {

@@ -5,10 +5,12 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
 #include "hypan/engine/core/errors.h"
+#include "hypan/engine/geometry/mesh_io.h"
 #include "hypan/engine/panel/motion.h"
 
 namespace hypan::engine {
@@ -65,6 +67,35 @@ PointMode ReadPointModeFile(const std::string& path) {
   if (mode.point.size() < 3)
     throw InputError("mode", fmt::format("{}: {} points; a surface spline needs at least three, not on one line", path,
                                          mode.point.size()));
+  return mode;
+}
+
+PointMode ReadGridMode(const std::string& file, const std::string& grids) {
+  const std::vector<NastranGrid> points = ReadNastranGrids(grids);
+  const ModeTable table = ReadModeTable(file, "grid id");
+  std::unordered_map<long, const ModeRow*> by_id;
+  for (const ModeRow& row : table.rows)
+    if (!by_id.emplace(row.id, &row).second)
+      throw InputError(
+          "mode", fmt::format("{}:{}: grid {} given twice (one eigenvector table per file)", file, row.line, row.id));
+  if (points.size() > kMaxModePoints)
+    throw InputError("mode", fmt::format("{}: {} GRID cards, more than {} (the spline's system is dense): give a "
+                                         "file of fewer of the surface's grids",
+                                         grids, points.size(), kMaxModePoints));
+  PointMode mode;
+  mode.file = file;
+  for (const NastranGrid& g : points) {
+    const auto it = by_id.find(static_cast<long>(g.id));
+    if (it == by_id.end())
+      throw InputError("mode", fmt::format("{}:{}: GRID {} has no displacement in {} (every GRID of the file is a "
+                                           "point of the surface's spline: give a file of this surface's grids)",
+                                           grids, g.line, g.id, file));
+    mode.point.push_back(g.x), mode.displacement.push_back(it->second->displacement);
+    mode.line.push_back(it->second->line);
+  }
+  if (mode.point.size() < 3)
+    throw InputError("mode", fmt::format("{}: {} GRID cards; a surface spline needs at least three, not on one line",
+                                         grids, mode.point.size()));
   return mode;
 }
 

@@ -97,20 +97,17 @@ std::ifstream OpenModeFile(const std::string& path) {
   return in;
 }
 
-std::vector<Eigen::Vector3d> ReadModeFile(const std::string& path, std::size_t vertices) {
+ModeTable ReadModeTable(const std::string& path, const char* what) {
   std::ifstream in = OpenModeFile(path);
-  std::vector<Eigen::Vector3d> u(vertices, Eigen::Vector3d::Zero());
-  std::vector<char> seen(vertices, 0);
+  ModeTable table;
   std::string line;
   int line_no = 0;
-  bool nastran = false;
-  std::size_t count = 0;
   while (std::getline(in, line)) {
     ++line_no;
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
     if (line[first] == '$') {  // Nastran punch comments; "$EIGENVECTOR" marks its table
-      if (line.find("EIGENVECTOR") != std::string::npos) nastran = true;
+      if (line.find("EIGENVECTOR") != std::string::npos) table.nastran = true;
       continue;
     }
     std::string text = line;
@@ -123,9 +120,9 @@ std::vector<Eigen::Vector3d> ReadModeFile(const std::string& path, std::size_t v
     const long id = std::strtol(tok.c_str(), &endp, 10);
     if (endp == tok.c_str() || *endp != '\0') {
       // A header ("vertex,dx,dy,dz") or a Nastran table heading ("POINT ID. TYPE T1 ...").
-      if (tok == "POINT" || tok == "GRID" || line.find("EIGENVECTOR") != std::string::npos) nastran = true;
-      if (count == 0 || nastran) continue;
-      throw InputError("mode", fmt::format("{}:{}: expected a vertex index, got '{}'", path, line_no, tok));
+      if (tok == "POINT" || tok == "GRID" || line.find("EIGENVECTOR") != std::string::npos) table.nastran = true;
+      if (table.rows.empty() || table.nastran) continue;
+      throw InputError("mode", fmt::format("{}:{}: expected a {}, got '{}'", path, line_no, what, tok));
     }
     // Nastran tables put the point type ("G", "S") after the grid id.
     std::string next;
@@ -139,22 +136,31 @@ std::vector<Eigen::Vector3d> ReadModeFile(const std::string& path, std::size_t v
     }
     if (!ok)
       throw InputError("mode",
-                       fmt::format("{}:{}: expected an index and three displacement components", path, line_no));
-    const long index = nastran ? id - 1 : id;
-    if (index < 0 || static_cast<std::size_t>(index) >= vertices)
-      throw InputError("mode",
-                       fmt::format("{}:{}: vertex {} is outside the mesh's {} vertices", path, line_no, id, vertices));
-    if (seen[static_cast<std::size_t>(index)])
-      throw InputError("mode", fmt::format("{}:{}: vertex {} given twice", path, line_no, id));
+                       fmt::format("{}:{}: expected a {} and three displacement components", path, line_no, what));
     const Eigen::Vector3d v{d[0], d[1], d[2]};
     if (!v.allFinite()) throw InputError("mode", fmt::format("{}:{}: displacement is not finite", path, line_no));
-    u[static_cast<std::size_t>(index)] = v;
-    seen[static_cast<std::size_t>(index)] = 1;
-    ++count;
+    table.rows.push_back({id, v, line_no});
   }
-  if (count != vertices)
+  return table;
+}
+
+std::vector<Eigen::Vector3d> ReadModeFile(const std::string& path, std::size_t vertices) {
+  const ModeTable table = ReadModeTable(path, "vertex index");
+  std::vector<Eigen::Vector3d> u(vertices, Eigen::Vector3d::Zero());
+  std::vector<char> seen(vertices, 0);
+  for (const ModeRow& row : table.rows) {
+    const long index = table.nastran ? row.id - 1 : row.id;
+    if (index < 0 || static_cast<std::size_t>(index) >= vertices)
+      throw InputError(
+          "mode", fmt::format("{}:{}: vertex {} is outside the mesh's {} vertices", path, row.line, row.id, vertices));
+    if (seen[static_cast<std::size_t>(index)])
+      throw InputError("mode", fmt::format("{}:{}: vertex {} given twice", path, row.line, row.id));
+    u[static_cast<std::size_t>(index)] = row.displacement;
+    seen[static_cast<std::size_t>(index)] = 1;
+  }
+  if (table.rows.size() != vertices)
     throw InputError("mode", fmt::format("{}: the mode gives {} of the mesh's {} vertices; every vertex is needed",
-                                         path, count, vertices));
+                                         path, table.rows.size(), vertices));
   return u;
 }
 

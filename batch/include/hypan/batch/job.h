@@ -132,6 +132,9 @@ struct MethodSpec {
 struct ModeSpec {
   std::string name;
   std::string file;  // displacements at the mesh vertices (CSV or Nastran eigenvector table)
+  // Lifting surfaces: a Nastran bulk-data file whose GRID cards are the points of `file`'s grid
+  // ids; empty: `file` gives the points' coordinates itself (x, y, z, dx, dy, dz).
+  std::string grids;
 };
 struct MotionSpec {
   bool present = false;                               // a [motion] table was given

@@ -6,6 +6,9 @@
 // and the place: "line N" for text formats, "record N (byte offset B)" for binary STL. Readers
 // never return non-finite coordinates or out-of-range indices.
 #include <string>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "hypan/engine/geometry/surface_mesh.h"
 
@@ -49,6 +52,17 @@ MeshFormat FormatFromPath(const std::string& path);
 // from 0, as VTK does.
 SurfaceMesh ReadMesh(const std::string& path, MeshFormat format = MeshFormat::kAuto,
                      double weld_tolerance_relative = 1e-9);
+
+// The GRID cards of a Nastran bulk-data file, every other card skipped: a structural model's
+// points (for the modes of lifting surfaces), in the file's order. Small or free field; the basic
+// coordinate system only (CP and CD blank or 0). Throws InputError naming the file and line for a
+// GRID* (large field), another system, a duplicate id, or a file without GRID cards.
+struct NastranGrid {
+  long long id = 0;
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  std::size_t line = 0;
+};
+std::vector<NastranGrid> ReadNastranGrids(const std::string& path);
 
 // Writes an STL file atomically (temporary file in the same directory, then rename). ASCII
 // writes one solid per component with shortest round-trip decimal doubles (exact re-read);

@@ -26,6 +26,14 @@ struct PointMode {
 inline constexpr std::size_t kMaxModePoints = 5000;  // the spline's dense system (200 MB)
 PointMode ReadPointModeFile(const std::string& path);
 
+// A structural model's mode: the points are the GRID cards of the Nastran bulk-data file `grids`
+// (engine::ReadNastranGrids, basic system), each one's displacement the row of its grid id in the
+// table `file` (a Nastran punch/f06 eigenvector table or CSV rows "grid, dx, dy, dz";
+// engine::ReadModeTable); ids in the table that are not in `grids` (other parts of the model) are
+// skipped. Throws InputError naming the file and line for a GRID without a displacement, a grid
+// given twice, or fewer than three or more than kMaxModePoints points.
+PointMode ReadGridMode(const std::string& file, const std::string& grids);
+
 // The spline of a mode's normal displacement over one plane of surfaces (points projected onto
 // it: chordwise x, span coordinate X·span_dir), fitted once and evaluated on each Mach number's
 // layout.

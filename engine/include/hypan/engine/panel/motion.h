@@ -62,6 +62,20 @@ MotionField VertexMotion(const SurfaceMesh& mesh, const Panels& panels, const st
 // vertex once), or a Nastran punch/f06-style eigenvector table ("GRID_ID T1 T2 T3 ..." with grid
 // ids 1-based matching the vertex order). Throws InputError naming the file and line.
 std::vector<Eigen::Vector3d> ReadModeFile(const std::string& path, std::size_t vertices);
+// The rows of a mode file in either form above, ids as written (`nastran`: the table was a
+// Nastran one, its ids grid ids), in the file's order; `what` names the id in messages. Throws
+// InputError naming the file and line for a malformed row; duplicates are the caller's to refuse.
+struct ModeRow {
+  long id = 0;
+  Eigen::Vector3d displacement = Eigen::Vector3d::Zero();
+  int line = 0;
+};
+struct ModeTable {
+  bool nastran = false;
+  std::vector<ModeRow> rows;
+};
+ModeTable ReadModeTable(const std::string& path, const char* what);
+
 // The mode file opened for reading; throws InputError("mode") naming it when it is missing, not a
 // regular file (a device would be read forever) or unreadable.
 std::ifstream OpenModeFile(const std::string& path);
