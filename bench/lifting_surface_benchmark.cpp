@@ -101,3 +101,45 @@ BENCHMARK(BM_SurfaceModeSpline)
     ->UseRealTime();
 
 }  // namespace
+
+namespace {
+
+using namespace hypan::engine;
+
+// Tandem surfaces (MeshPlanforms: a canard ahead of a tail with the canard's wake, M 2, n quads per
+// chord and semi-span): the tandem job's incidence patterns (each table's unit incidence and a
+// deflected canard's) solved on one factorization, each evaluation point's influences taken once
+// (SolvePlanarLifting of several patterns), against one solve per pattern. Args: n, together (0/1).
+void BM_TandemPatterns(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const bool together = state.range(1) != 0;
+  const LiftingSurfaceMesh m =
+      MeshPlanforms({MirroredWing({0.5, 0.2, 0.35, 0, 0.3 / 0.35}), MirroredWing({0.8, 0.4, 0.6, 1.2, 0.4 / 0.6})}, 2.0,
+                    LiftingMeshOptions{n, n});
+  std::vector<std::vector<double>> patterns(3, std::vector<double>(m.surface.size(), 0.0));
+  for (std::size_t i = 0; i < m.surface.size(); ++i) {
+    patterns[m.PieceOf(i)][i] = 1;
+    if (m.PieceOf(i) == 0) patterns[2][i] = m.surface[i].CentroidY() > 0 ? 1 : -1;
+  }
+  for (auto _ : state) {
+    if (together) {
+      benchmark::DoNotOptimize(SolvePlanarLifting(m, patterns));
+    } else {
+      for (const std::vector<double>& p : patterns) benchmark::DoNotOptimize(SolvePlanarLifting(m, p));
+    }
+  }
+  std::size_t wakes = 0;
+  for (std::size_t i = 0; i < m.diaphragm.size(); ++i) wakes += m.IsWake(i);
+  state.counters["surface_quads"] = static_cast<double>(m.surface.size());
+  state.counters["diaphragm_quads"] = static_cast<double>(m.diaphragm.size());
+  state.counters["wake_quads"] = static_cast<double>(wakes);
+}
+BENCHMARK(BM_TandemPatterns)
+    ->ArgNames({"n", "together"})
+    ->Args({12, 0})
+    ->Args({12, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+}  // namespace

@@ -14,7 +14,9 @@ References, all closed-form linear theory and independent of hypan's code:
     expanded to first order in k): Cmq + Cmalphadot = -(M^2 - 2)/(3 B^3) per q c/V, whose limit is
     first-order piston theory's -1/(3M); a finite wing's tips change it;
   - rectangle rolling, k -> 0: strip theory (exact outside the tip Mach cones for an incidence
-    linear in y) less the tip cones' first-order loss, to O(s) of O(s^3).
+    linear in y) less the tip cones' first-order loss, to O(s) of O(s^3);
+  - tandem surfaces: the reverse-flow theorem (an exact relation: the total lift at a uniform
+    incidence is the same with the flow reversed).
 """
 import argparse
 import json
@@ -159,6 +161,33 @@ def main():
     fig.tight_layout()
     fig.savefig(out / "lifting_roll_damping.png", dpi=110)
     lines += ["", "![roll damping](lifting_roll_damping.png)", ""]
+
+    # Tandem surfaces against the reverse-flow theorem (an exact relation, not a value).
+    lines += ["## Tandem surfaces: the reverse-flow theorem", "",
+              "A narrow canard (chord 0.6, semi-span 0.5) ahead of a wide tail (chord 0.8, semi-span 0.9, leading",
+              "edge at 0.8), flat, in one plane, 16 panels per chord and semi-span: by the reverse-flow theorem",
+              "(Brown 1950; Ursell & Ward 1950) the total CN_alpha at a uniform incidence is the same with the",
+              "flow reversed (the wide surface ahead, the narrow one behind), although the two orders lose",
+              "different shares to their wakes. An exact relation independent of hypan's code; the wake's",
+              "share is measured against the two surfaces run alone.", "",
+              "| M | forward CN_alpha | reversed | forward / reversed - 1 | forward / (isolated sum) - 1 |",
+              "|---|---|---|---|---|"]
+
+    def tandem(surfaces, machs):
+        text = '[body]\nkind = "none"\n'
+        for name, chord, span, x in surfaces:
+            text += (f'[[surface]]\nname = "{name}"\nroot_chord = {chord}\nspan = {span}\nx_root_le = {x}\n'
+                     'count = 2\nchordwise_panels = 16\nspanwise_panels = 16\n')
+        text += f'[flow]\nmach = {list(machs)}\n[method]\nmodel = "linear"\n[reference]\narea = 2\nlength = 1\n'
+        return {r["mach"]: r["CN_alpha"] for r in run(a.hypan, text)["derivatives"]}
+    ms = [1.3, 1.6, 2.0, 3.0, 5.0]
+    canard, tail = ("canard", 0.6, 0.5, 0), ("tail", 0.8, 0.9, 0.8)
+    fwd, rev = tandem([canard, tail], ms), tandem([("tail", 0.8, 0.9, 0), ("canard", 0.6, 0.5, 1.0)], ms)
+    alone_c, alone_t = tandem([canard], ms), tandem([tail], ms)
+    for m in ms:
+        lines.append(f"| {m:g} | {fwd[m]:.5f} | {rev[m]:.5f} | {fwd[m] / rev[m] - 1:+.2e} | "
+                     f"{fwd[m] / (alone_c[m] + alone_t[m]) - 1:+.2%} |")
+    lines.append("")
     (out / "lifting_surfaces.md").write_text("\n".join(lines) + "\n")
     print(f"wrote {out / 'lifting_surfaces.md'}")
 

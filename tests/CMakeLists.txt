@@ -59,6 +59,7 @@ hypan_add_gtest(panel_validation_tests validation
   validation/skin_friction_test.cpp
   validation/displacement_test.cpp
   validation/lifting_surface_test.cpp
+  validation/tandem_surface_test.cpp
   validation/panel_analysis_test.cpp)
 
 # The command line, exercised as a user would (exit codes, stdout/stderr, JSON keys).

@@ -579,10 +579,13 @@ void ParseSurfaces(const Reader& r, const toml::table& root, JobPurpose purpose,
         r.Fail(at,
                "[[surface]] on a body (fin-body interference) is not built yet: lifting surfaces run "
                "isolated, with [body] kind = \"none\" (docs/lifting-surfaces.md)");
-      if (!job.surfaces.empty())
-        r.Fail(at,
-               "more than one [[surface]] table (surfaces in several planes or in tandem) is not built yet: "
-               "one table of one or two coplanar surfaces (docs/lifting-surfaces.md)");
+      // Several tables: one behind another in one plane (or one cruciform's pair of planes).
+      if (!job.surfaces.empty() &&
+          (s.count != job.surfaces.front().count || s.roll_deg != job.surfaces.front().roll_deg))
+        r.Fail(at, fmt::format("surfaces in several planes are not built yet: a further [[surface]] table lies in the "
+                               "first one's plane, with its count ({}) and roll_deg ({:g}), one behind another "
+                               "(tandem surfaces; docs/lifting-surfaces.md)",
+                               job.surfaces.front().count, job.surfaces.front().roll_deg));
       if (s.count == 3 || s.count > 4)
         r.Fail(t.get("count")->source(),
                fmt::format("count = {} (surfaces in several planes) is not built yet without a body: count = 1 (one "
@@ -605,9 +608,22 @@ void ParseSurfaces(const Reader& r, const toml::table& root, JobPurpose purpose,
                s.airfoil == "flat" ? "thickness_ratio > 0 needs a section: airfoil = \"double-wedge\" or \"biconvex\""
                                    : fmt::format("airfoil = \"{}\" needs thickness_ratio > 0", s.airfoil));
     }
+    if (purpose == JobPurpose::kRun)
+      for (std::size_t k = 0; k < job.surfaces.size(); ++k) {
+        try {
+          engine::CheckPlanformsApart(std::vector<engine::Planform>{PlanformOf(job.surfaces[k]), PlanformOf(s)});
+        } catch (const engine::InputError&) {
+          r.Fail(at, fmt::format("[[surface]] '{}' overlaps '{}' in their plane: tandem surfaces lie one behind "
+                                 "another",
+                                 s.name, job.surfaces[k].name));
+        }
+      }
     job.surfaces.push_back(s);
   }
   if (purpose != JobPurpose::kRun) return;
+  if (job.surfaces.size() > 1 && job.Unsteady() && !job.motion.modes.empty())
+    r.Fail(root["motion"]["modes"].node()->source(),
+           "modes of several [[surface]] tables are not built yet: modes of one table, or the rigid motions");
   const bool cruciform =
       std::any_of(job.surfaces.begin(), job.surfaces.end(), [](const SurfaceSpec& s) { return s.count == 4; });
   if (cruciform && job.Unsteady()) {
@@ -631,6 +647,14 @@ void ParseSurfaces(const Reader& r, const toml::table& root, JobPurpose purpose,
 double SurfaceSpec::TanSweep() const {
   if (sweep_deg) return std::tan(*sweep_deg * std::numbers::pi / 180);
   return (root_chord - tip_chord) / span;  // the trailing edge straight across
+}
+
+engine::Planform PlanformOf(const SurfaceSpec& s) {
+  const engine::TrapezoidPlanform t{s.root_chord, s.tip_chord, s.span, s.x_root_le, s.TanSweep()};
+  if (s.count != 1) return engine::MirroredWing(t);
+  engine::Planform p = engine::SingleSurface(t);
+  for (auto& st : p.stations) st.y += s.root_offset;
+  return p;
 }
 
 double SurfaceSpec::MeanAerodynamicChord() const {

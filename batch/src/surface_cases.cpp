@@ -28,36 +28,83 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// The surfaces of one [[surface]] table as one planform in their common plane: span coordinate
-// along ê, normal n = x̂ × ê. With count = 2 the second surface is the mirror image (span -ê, own
-// normal -n).
-struct SurfacePlane {
+// The surfaces of one [[surface]] table as one planform in their common plane (span coordinate
+// along ê). With count = 2 the second surface is the mirror image (span -ê, own normal -n).
+struct SurfacePiece {
+  const SurfaceSpec* spec;
   engine::Planform planform;
-  Eigen::Vector3d span_dir, normal;
-  std::vector<std::string> names;
+  std::vector<std::string> names;  // its surfaces' component names
 };
 
-SurfacePlane MakePlane(const SurfaceSpec& s) {
-  SurfacePlane p;
-  const engine::TrapezoidPlanform t{s.root_chord, s.tip_chord, s.span, s.x_root_le, s.TanSweep()};
-  if (s.count == 2) {
-    p.planform = engine::MirroredWing(t);
-    p.names = {s.name + "_1", s.name + "_2"};
-  } else {
-    p.planform = engine::SingleSurface(t);
-    for (auto& st : p.planform.stations) st.y += s.root_offset;
-    p.names = {s.name};
+SurfacePiece MakePiece(const SurfaceSpec& s) {
+  SurfacePiece p{&s, PlanformOf(s), {}};
+  p.names = s.count == 2 ? std::vector<std::string>{s.name + "_1", s.name + "_2"} : std::vector<std::string>{s.name};
+  return p;
+}
+
+// Which surface of a table a quad belongs to (0, or 1 for the mirror image), and the sign of
+// that surface's own normal along the plane's.
+int SurfaceOf(const engine::StripQuad& q, int count) { return count == 2 && q.y0 + q.y1 < 0 ? 1 : 0; }
+double OwnSign(int surface) { return surface == 0 ? 1.0 : -1.0; }
+
+// The [[surface]] tables of one plane, span along ê, normal n = x̂ × ê: one table, or several one
+// behind another (tandem surfaces), laid out and solved together with their wakes
+// (engine::MeshPlanforms). The components are the tables' surfaces in table order.
+struct SurfacePlane {
+  std::vector<SurfacePiece> pieces;
+  Eigen::Vector3d span_dir, normal;
+  std::vector<std::string> Names() const {
+    std::vector<std::string> out;
+    for (const SurfacePiece& p : pieces) out.insert(out.end(), p.names.begin(), p.names.end());
+    return out;
   }
-  const double roll = s.roll_deg * kDeg;
+  const SurfaceSpec& SpecOf(const engine::LiftingSurfaceMesh& m, std::size_t quad) const {
+    return *pieces[m.PieceOf(quad)].spec;
+  }
+  // The component (of Names()) that a surface quad belongs to.
+  int ComponentOf(const engine::LiftingSurfaceMesh& m, std::size_t quad) const {
+    int first = 0;
+    for (int k = 0; k < m.PieceOf(quad); ++k) first += static_cast<int>(pieces[k].names.size());
+    return first + SurfaceOf(m.surface[quad], SpecOf(m, quad).count);
+  }
+  // Where the tables are, for messages.
+  std::string Location() const {
+    std::string out;
+    for (const SurfacePiece& p : pieces) out += (out.empty() ? "" : ", ") + p.spec->location;
+    return out;
+  }
+};
+
+SurfacePlane MakePlane(const std::vector<const SurfaceSpec*>& specs, double roll_deg) {
+  SurfacePlane p;
+  for (const SurfaceSpec* s : specs) p.pieces.push_back(MakePiece(*s));
+  const double roll = roll_deg * kDeg;
   p.span_dir = {0, std::cos(roll), std::sin(roll)};
   p.normal = Eigen::Vector3d::UnitX().cross(p.span_dir);
   return p;
 }
 
-// Which surface of the table a quad belongs to (0, or 1 for the mirror image), and the sign of
-// that surface's own normal along the plane's.
-int SurfaceOf(const engine::StripQuad& q, int count) { return count == 2 && q.y0 + q.y1 < 0 ? 1 : 0; }
-double OwnSign(int surface) { return surface == 0 ? 1.0 : -1.0; }
+// Calls f(piece, its quads alone, their indices in the plane's layout) for each table: what each
+// table's own planform decides (section slopes, edge sweeps, friction from its leading edge).
+template <class F>
+void ForEachPiece(const SurfacePlane& p, const engine::LiftingSurfaceMesh& m, F&& f) {
+  for (std::size_t k = 0; k < p.pieces.size(); ++k) {
+    std::vector<std::size_t> quads;
+    for (std::size_t i = 0; i < m.surface.size(); ++i)
+      if (m.PieceOf(i) == static_cast<int>(k)) quads.push_back(i);
+    f(p.pieces[k], engine::PieceMesh(m, static_cast<int>(k)), quads);
+  }
+}
+template <class T>
+std::vector<T> Slice(const std::vector<T>& v, const std::vector<std::size_t>& quads) {
+  std::vector<T> out;
+  for (std::size_t i : quads) out.push_back(v[i]);
+  return out;
+}
+template <class T>
+void Scatter(const std::vector<T>& part, const std::vector<std::size_t>& quads, std::vector<T>& whole) {
+  for (std::size_t j = 0; j < quads.size(); ++j) whole[quads[j]] = part[j];
+}
 
 struct SurfaceLoads {
   engine::BodyLoads total;
@@ -70,29 +117,31 @@ struct SurfaceLoads {
 // facing the stream) along x̂, and `chord_force` (a force on q∞, the skin friction of both sides)
 // along the chord. A deflected surface's normal is n cos δ + x̂ sin δ in its own sense (±n): its
 // normal force also pushes aft; its chord turns to x̂ cos δ − (±n) sin δ.
-SurfaceLoads Integrate(const SurfacePlane& p, const SurfaceSpec& s, const engine::LiftingSurfaceMesh& m,
-                       const std::vector<double>& normal, const std::vector<double>& axial,
-                       const engine::LoadReference& ref, const std::vector<double>& chord_force = {}) {
+SurfaceLoads Integrate(const SurfacePlane& p, const engine::LiftingSurfaceMesh& m, const std::vector<double>& normal,
+                       const std::vector<double>& axial, const engine::LoadReference& ref,
+                       const std::vector<double>& chord_force = {}) {
   SurfaceLoads out;
-  out.per_surface.resize(s.count);
-  out.hinge.assign(s.count, 0.0);
-  std::vector<Eigen::Vector3d> force(s.count, Eigen::Vector3d::Zero()), moment(s.count, Eigen::Vector3d::Zero());
-  const double delta = s.deflection_deg * kDeg;
+  const std::size_t count = p.Names().size();
+  out.per_surface.resize(count);
+  out.hinge.assign(count, 0.0);
+  std::vector<Eigen::Vector3d> force(count, Eigen::Vector3d::Zero()), moment(count, Eigen::Vector3d::Zero());
   for (std::size_t i = 0; i < m.surface.size(); ++i) {
     const engine::StripQuad& q = m.surface[i];
-    const int k = SurfaceOf(q, s.count);
+    const SurfaceSpec& s = p.SpecOf(m, i);
+    const double delta = s.deflection_deg * kDeg;
+    const int k = p.ComponentOf(m, i), own = SurfaceOf(q, s.count);
     const double f = normal[i] * q.Area();
     const double x = q.CentroidX();
     const Eigen::Vector3d r = Eigen::Vector3d(x, 0, 0) + q.CentroidY() * p.span_dir;
     const double fc = chord_force.empty() ? 0.0 : chord_force[i];
     const double fx =
-        f * OwnSign(k) * std::sin(delta) + (axial.empty() ? 0.0 : axial[i] * q.Area()) + fc * std::cos(delta);
+        f * OwnSign(own) * std::sin(delta) + (axial.empty() ? 0.0 : axial[i] * q.Area()) + fc * std::cos(delta);
     const Eigen::Vector3d fv =
-        (f * std::cos(delta) - fc * OwnSign(k) * std::sin(delta)) * p.normal + fx * Eigen::Vector3d::UnitX();
+        (f * std::cos(delta) - fc * OwnSign(own) * std::sin(delta)) * p.normal + fx * Eigen::Vector3d::UnitX();
     force[k] += fv;
     moment[k] += (r - ref.moment_center).cross(fv);
     // About the span axis through hinge_x: the in-plane axial force has no arm.
-    out.hinge[k] += -(x - s.HingeX()) * f * OwnSign(k) / (ref.area * ref.length);
+    out.hinge[k] += -(x - s.HingeX()) * f * OwnSign(own) / (ref.area * ref.length);
   }
   auto coefficients = [&](const Eigen::Vector3d& fo, const Eigen::Vector3d& mo) {
     engine::BodyLoads l;  // the senses of engine/panel/loads.h
@@ -102,7 +151,7 @@ SurfaceLoads Integrate(const SurfacePlane& p, const SurfaceSpec& s, const engine
     return l;
   };
   Eigen::Vector3d ft = Eigen::Vector3d::Zero(), mt = Eigen::Vector3d::Zero();
-  for (int k = 0; k < s.count; ++k) {
+  for (std::size_t k = 0; k < count; ++k) {
     out.per_surface[k] = coefficients(force[k], moment[k]);
     ft += force[k];
     mt += moment[k];
@@ -117,36 +166,108 @@ engine::Airfoil AirfoilOf(const std::string& name) {
   return engine::Airfoil::kFlat;
 }
 
-// One Mach number's linear solutions: per unit incidence of the whole plane, per unit
-// deflection (each surface about its own normal), and the thickness problem (its Cp, the same on
+// One Mach number's linear solutions: per unit incidence of the whole plane and of each table's
+// surfaces alone (with tandem tables each one's lift reaches the others), per unit deflection of
+// each table (each surface about its own normal), and the thickness problem (its Cp, the same on
 // both sides, and the sections' slopes).
 struct MachSolution {
   engine::LiftingSurfaceMesh mesh;
-  std::vector<double> unit, deflection, thickness_cp, slope;
+  std::vector<double> unit, thickness_cp, slope;
+  std::vector<std::vector<double>> piece_unit, piece_deflection;  // per table
   // A cruciform's: the Cp the other wing's thickness puts on this one's quads, the same on both
   // sides (the other wing has this one's layout); empty otherwise.
   std::vector<double> induced_cp;
 };
 
-MachSolution SolveMach(const SurfacePlane& p, const SurfaceSpec& s, double mach, bool cruciform) {
+MachSolution SolveMach(const SurfacePlane& p, double mach, bool cruciform) {
   MachSolution ms;
-  ms.mesh = engine::MeshPlanform(p.planform, mach, {s.chordwise_panels, s.spanwise_panels});
-  const std::size_t n = ms.mesh.surface.size();
-  ms.slope = engine::SectionSlopes(p.planform, ms.mesh, AirfoilOf(s.airfoil), s.thickness_ratio);
-  ms.thickness_cp =
-      s.thickness_ratio > 0 ? engine::SolvePlanarThickness(ms.mesh, ms.slope) : std::vector<double>(n, 0.0);
-  // The other wing's points (x, s) lie at y = 0, height |s| in this wing's frame.
-  if (cruciform && s.thickness_ratio > 0)
-    ms.induced_cp = engine::PlanarThicknessCpOff(ms.mesh, ms.slope, ms.mesh, 0, 1);
-  ms.unit = engine::SolvePlanarLifting(ms.mesh, std::vector<double>(n, 1.0)).delta_cp;
-  if (s.count == 2 && s.deflection_deg != 0) {
-    std::vector<double> pattern(n);
-    for (std::size_t i = 0; i < n; ++i) pattern[i] = OwnSign(SurfaceOf(ms.mesh.surface[i], 2));
-    ms.deflection = engine::SolvePlanarLifting(ms.mesh, pattern).delta_cp;
-  } else {
-    ms.deflection = ms.unit;
+  std::vector<engine::Planform> planforms;
+  std::vector<engine::LiftingMeshOptions> options;
+  bool thick = false;
+  for (const SurfacePiece& piece : p.pieces) {
+    planforms.push_back(piece.planform);
+    options.push_back({piece.spec->chordwise_panels, piece.spec->spanwise_panels});
+    thick = thick || piece.spec->thickness_ratio > 0;
   }
+  ms.mesh = engine::MeshPlanforms(planforms, mach, options);
+  const std::size_t n = ms.mesh.surface.size();
+  ms.slope.assign(n, 0.0);
+  ForEachPiece(p, ms.mesh, [&](const SurfacePiece& piece, const engine::LiftingSurfaceMesh& own, const auto& quads) {
+    const SurfaceSpec& s = *piece.spec;
+    Scatter(engine::SectionSlopes(piece.planform, own, AirfoilOf(s.airfoil), s.thickness_ratio), quads, ms.slope);
+  });
+  ms.thickness_cp = thick ? engine::SolvePlanarThickness(ms.mesh, ms.slope) : std::vector<double>(n, 0.0);
+  // The other wing's points (x, s) lie at y = 0, height |s| in this wing's frame.
+  if (cruciform && thick) ms.induced_cp = engine::PlanarThicknessCpOff(ms.mesh, ms.slope, ms.mesh, 0, 1);
+  // Each table's unit incidence and, for a deflected planar wing, its deflection's pattern (the
+  // mirror image turns the other way): one factorization for all.
+  std::vector<std::vector<double>> patterns;
+  std::vector<int> deflection_of(p.pieces.size(), -1);
+  for (std::size_t k = 0; k < p.pieces.size(); ++k) {
+    std::vector<double> own(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+      if (ms.mesh.PieceOf(i) == static_cast<int>(k)) own[i] = 1;
+    patterns.push_back(own);
+  }
+  for (std::size_t k = 0; k < p.pieces.size(); ++k) {
+    const SurfaceSpec& s = *p.pieces[k].spec;
+    if (s.count != 2 || s.deflection_deg == 0) continue;
+    std::vector<double> pattern = patterns[k];
+    for (std::size_t i = 0; i < n; ++i) pattern[i] *= OwnSign(SurfaceOf(ms.mesh.surface[i], 2));
+    deflection_of[k] = static_cast<int>(patterns.size());
+    patterns.push_back(std::move(pattern));
+  }
+  std::vector<engine::PlanarLiftingSolution> solved = engine::SolvePlanarLifting(ms.mesh, patterns);
+  ms.unit.assign(n, 0.0);
+  for (std::size_t k = 0; k < p.pieces.size(); ++k) {
+    ms.piece_unit.push_back(solved[k].delta_cp);
+    for (std::size_t i = 0; i < n; ++i) ms.unit[i] += solved[k].delta_cp[i];
+  }
+  // An undeflected table's deflection never enters; one surface turns as a whole.
+  for (std::size_t k = 0; k < p.pieces.size(); ++k)
+    ms.piece_deflection.push_back(deflection_of[k] < 0 ? ms.piece_unit[k] : solved[deflection_of[k]].delta_cp);
   return ms;
+}
+
+// Each table's incidence along the plane's normal in a free stream v: its own normal (±n) turned
+// by its deflection δ about its span sees (v·n) cos δ from the stream's normal part and v_x sin δ
+// from its axial part.
+struct PieceIncidence {
+  std::vector<double> free, deflection;  // per table
+};
+PieceIncidence IncidenceOf(const SurfacePlane& p, const Eigen::Vector3d& v) {
+  PieceIncidence out;
+  for (const SurfacePiece& piece : p.pieces) {
+    const double delta = piece.spec->deflection_deg * kDeg;
+    out.free.push_back(v.dot(p.normal) * std::cos(delta));
+    out.deflection.push_back(v.x() * std::sin(delta));
+  }
+  return out;
+}
+
+// The linear lifting pressure of those incidences, per surface quad: every table's solutions summed.
+std::vector<double> MeanLift(const MachSolution& ms, const PieceIncidence& a) {
+  std::vector<double> out(ms.unit.size(), 0.0);
+  for (std::size_t k = 0; k < ms.piece_unit.size(); ++k)
+    for (std::size_t i = 0; i < out.size(); ++i)
+      out[i] += a.free[k] * ms.piece_unit[k][i] + a.deflection[k] * ms.piece_deflection[k][i];
+  return out;
+}
+
+// The correction's side ratios of every quad, each table's from its own planform's edges.
+engine::SideRatios PlaneRatios(const SurfacePlane& p, const MachSolution& ms, double mach, double gamma,
+                               const std::vector<double>& incidence, engine::CorrectionKind kind) {
+  const std::size_t n = ms.mesh.surface.size();
+  engine::SideRatios out{std::vector<double>(n, 1.0), std::vector<double>(n, 1.0)};
+  ForEachPiece(p, ms.mesh, [&](const SurfacePiece& piece, const engine::LiftingSurfaceMesh& own, const auto& quads) {
+    const engine::SideRatios r = engine::ExactSurfaceRatios(piece.planform, own, mach, gamma, Slice(incidence, quads),
+                                                            Slice(ms.slope, quads), kind);
+    Scatter(r.lower, quads, out.lower);
+    Scatter(r.upper, quads, out.upper);
+    if (r.detached_angle_deg > out.detached_angle_deg)
+      out.detached_angle_deg = r.detached_angle_deg, out.detached_mach = r.detached_mach;
+  });
+  return out;
 }
 
 // A mode given at points: its spline over the table's plane (engine/lifting/surface_mode.h).
@@ -208,16 +329,14 @@ std::vector<MotionSolution> SolveMotions(const SurfacePlane& p, const engine::Li
 struct Linearization {
   std::vector<double> ratio, gain;
 };
-Linearization Linearize(const engine::Planform& p, const MachSolution& ms, const std::vector<double>& incidence,
+Linearization Linearize(const SurfacePlane& p, const MachSolution& ms, const std::vector<double>& incidence,
                         const std::vector<double>& mean_lift, bool corrected, double mach, double gamma,
                         bool* detached = nullptr) {
   Linearization out{std::vector<double>(ms.unit.size(), 1.0), std::vector<double>(ms.unit.size(), 0.0)};
   if (!corrected) return out;
   using engine::CorrectionKind;
-  const engine::SideRatios r =
-      engine::ExactSurfaceRatios(p, ms.mesh, mach, gamma, incidence, ms.slope, CorrectionKind::kPressure);
-  const engine::SideRatios d =
-      engine::ExactSurfaceRatios(p, ms.mesh, mach, gamma, incidence, ms.slope, CorrectionKind::kPressureDerivative);
+  const engine::SideRatios r = PlaneRatios(p, ms, mach, gamma, incidence, CorrectionKind::kPressure);
+  const engine::SideRatios d = PlaneRatios(p, ms, mach, gamma, incidence, CorrectionKind::kPressureDerivative);
   if (detached && r.detached_angle_deg > 0) *detached = true;
   for (std::size_t i = 0; i < out.ratio.size(); ++i) {
     out.ratio[i] = 0.5 * (r.lower[i] + r.upper[i]);
@@ -240,11 +359,11 @@ struct ComplexLoads {
   std::complex<double> CN, CA, CY, Cm, Cn, Cl;
   std::vector<std::complex<double>> hinge;  // per surface
 };
-ComplexLoads IntegrateComplex(const SurfacePlane& p, const SurfaceSpec& s, const engine::LiftingSurfaceMesh& m,
+ComplexLoads IntegrateComplex(const SurfacePlane& p, const engine::LiftingSurfaceMesh& m,
                               const std::vector<std::complex<double>>& normal, const engine::LoadReference& ref) {
   std::vector<double> re(normal.size()), im(normal.size());
   for (std::size_t i = 0; i < normal.size(); ++i) re[i] = normal[i].real(), im[i] = normal[i].imag();
-  const SurfaceLoads lr = Integrate(p, s, m, re, {}, ref), li = Integrate(p, s, m, im, {}, ref);
+  const SurfaceLoads lr = Integrate(p, m, re, {}, ref), li = Integrate(p, m, im, {}, ref);
   const engine::BodyLoads &a = lr.total, &b = li.total;
   ComplexLoads out{{a.CN, b.CN}, {a.CA, b.CA}, {a.CY, b.CY}, {a.Cm, b.Cm}, {a.Cn, b.Cn}, {a.Cl, b.Cl}, {}};
   for (std::size_t c = 0; c < lr.hinge.size(); ++c) out.hinge.emplace_back(lr.hinge[c], li.hinge[c]);
@@ -265,11 +384,9 @@ std::complex<double> GeneralizedForce(const std::string& name, const ComplexLoad
 // What every Mach number and case of the job shares.
 struct SurfaceRun {
   const Job& job;
-  const SurfaceSpec& s;
   SurfacePlane plane;
   engine::LoadReference ref;
-  bool corrected;  // model = "unified": the exact surface pressures' correction
-  double delta;    // deflection [rad]
+  bool corrected;                                 // model = "unified": the exact surface pressures' correction
   std::optional<engine::FlightCondition> flight;  // [flow]'s, for the skin friction
   std::vector<SurfaceMode> modes;                 // [motion] modes, in the job's order
   bool cruciform = false;                         // one wing of a cruciform (count = 4)
@@ -277,10 +394,12 @@ struct SurfaceRun {
 
 // Each surface quad's incidence along the plane's normal: the free stream's and its surface's
 // deflection (its own normal is ±n).
-std::vector<double> PanelIncidence(const SurfaceRun& run, const MachSolution& ms, double a_free, double a_deflection) {
+std::vector<double> PanelIncidence(const SurfaceRun& run, const MachSolution& ms, const PieceIncidence& a) {
   std::vector<double> out(ms.unit.size());
-  for (std::size_t i = 0; i < out.size(); ++i)
-    out[i] = a_free + OwnSign(SurfaceOf(ms.mesh.surface[i], run.s.count)) * a_deflection;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const int k = ms.mesh.PieceOf(i);
+    out[i] = a.free[k] + OwnSign(SurfaceOf(ms.mesh.surface[i], run.plane.SpecOf(ms.mesh, i).count)) * a.deflection[k];
+  }
   return out;
 }
 
@@ -298,18 +417,18 @@ DerivativeRow SolveRow(const SurfaceRun& run, double mach, double k, MachSolutio
                                        "angle (1 as the angle -> 0)"
                                      : "model = \"linear\": linear supersonic lifting-surface theory"});
   try {
-    ms = SolveMach(run.plane, run.s, mach, run.cruciform);
+    ms = SolveMach(run.plane, mach, run.cruciform);
     // Every derivative at α = β = 0, δ = 0: the correction's linearization there (ratio 1 and gain
     // 0 on a flat plate; a thick section's sides turn by its slopes).
     const std::vector<double> zero(ms.unit.size(), 0.0);
-    const Linearization lin = Linearize(run.plane.planform, ms, zero, zero, run.corrected, mach, job.flow.gamma);
+    const Linearization lin = Linearize(run.plane, ms, zero, zero, run.corrected, mach, job.flow.gamma);
     // Per unit α (β) at α = β = 0: the plane's incidence V̂·n grows by (dV̂/dα)·n α.
     const engine::FlowDirection v0 = engine::FlowDirectionOf(0, 0);
     auto static_loads = [&](const Eigen::Vector3d& dv) {
       const std::vector<double> a(ms.unit.size(), dv.dot(run.plane.normal));
       std::vector<double> dcp(ms.unit.size());
       for (std::size_t i = 0; i < dcp.size(); ++i) dcp[i] = a[i] * ms.unit[i];
-      return Integrate(run.plane, run.s, ms.mesh, Linearized(lin, dcp, a), {}, run.ref).total;
+      return Integrate(run.plane, ms.mesh, Linearized(lin, dcp, a), {}, run.ref).total;
     };
     const engine::BodyLoads l = static_loads(v0.dv_alpha), lb = static_loads(v0.dv_beta);
     d.CN_alpha = l.CN;
@@ -324,7 +443,7 @@ DerivativeRow SolveRow(const SurfaceRun& run, double mach, double k, MachSolutio
     };
     const auto pitch = named("pitch"), plunge = named("plunge"), yaw = named("yaw"), roll = named("roll");
     auto loads = [&](const MotionSolution& m) {
-      return IntegrateComplex(run.plane, run.s, ms.mesh, Linearized(lin, m.dcp, m.incidence), run.ref);
+      return IntegrateComplex(run.plane, ms.mesh, Linearized(lin, m.dcp, m.incidence), run.ref);
     };
     const double rf = job.motion.rate_factor;
     if (pitch != motions.end() && plunge != motions.end()) {
@@ -348,7 +467,7 @@ DerivativeRow SolveRow(const SurfaceRun& run, double mach, double k, MachSolutio
     if (k == 0) motions.clear();  // the k -> 0 derivatives only, as for bodies
   } catch (const engine::Error& e) {
     d.status = "failed";
-    d.message = fmt::format("{} ([[surface]] at {})", e.what(), run.s.location);
+    d.message = fmt::format("{} ([[surface]] at {})", e.what(), run.plane.Location());
   }
   return d;
 }
@@ -358,12 +477,11 @@ DerivativeRow SolveRow(const SurfaceRun& run, double mach, double k, MachSolutio
 // the stream (engine/lifting/surface_correction.h); beyond a shock's detachment linear theory
 // stands, said so.
 void SteadyLoads(const SurfaceRun& run, const MachSolution& ms, double mach, const std::vector<double>& incidence,
-                 double a_free, double a_deflection, double alpha, double beta, double xcp_row, CaseResult& r) {
+                 const std::vector<double>& mean_lift, double alpha, double beta, double xcp_row, CaseResult& r) {
   std::vector<double> normal(ms.unit.size()), axial(ms.unit.size());
   engine::SideRatios ratios{std::vector<double>(normal.size(), 1.0), std::vector<double>(normal.size(), 1.0)};
   if (run.corrected) {
-    ratios = engine::ExactSurfaceRatios(run.plane.planform, ms.mesh, mach, run.job.flow.gamma, incidence, ms.slope,
-                                        engine::CorrectionKind::kPressure);
+    ratios = PlaneRatios(run.plane, ms, mach, run.job.flow.gamma, incidence, engine::CorrectionKind::kPressure);
     if (ratios.detached_angle_deg > 0)
       r.message = fmt::format(
           "a surface turned {:.2f} deg into the stream (at M {:.3g} in the plane the correction takes) is beyond "
@@ -372,7 +490,7 @@ void SteadyLoads(const SurfaceRun& run, const MachSolution& ms, double mach, con
   }
   std::vector<double> cp_lower(normal.size()), cp_upper(normal.size());
   for (std::size_t i = 0; i < normal.size(); ++i) {
-    const double lift = a_free * ms.unit[i] + a_deflection * ms.deflection[i];
+    const double lift = mean_lift[i];
     // A cruciform's other wing adds its thickness pressure to both sides, as linear theory has it.
     const double induced = ms.induced_cp.empty() ? 0.0 : ms.induced_cp[i];
     cp_lower[i] = ratios.lower[i] * (ms.thickness_cp[i] + 0.5 * lift) + induced;
@@ -393,15 +511,19 @@ void SteadyLoads(const SurfaceRun& run, const MachSolution& ms, double mach, con
     std::vector<double> theta_lower(normal.size()), theta_upper(normal.size());
     for (std::size_t i = 0; i < normal.size(); ++i)
       theta_lower[i] = ms.slope[i] + incidence[i], theta_upper[i] = ms.slope[i] - incidence[i];
-    const engine::SideFriction f =
-        engine::LiftingSurfaceFriction(run.plane.planform, ms.mesh, cp_lower, cp_upper, theta_lower, theta_upper,
-                                       flight, mach, run.job.flow.gamma, run.ref.length);
-    friction.resize(normal.size());
-    for (std::size_t i = 0; i < normal.size(); ++i) friction[i] = f.lower[i] + f.upper[i];
+    // Each table's boundary layers from its own leading edges.
+    friction.assign(normal.size(), 0.0);
+    ForEachPiece(run.plane, ms.mesh,
+                 [&](const SurfacePiece& piece, const engine::LiftingSurfaceMesh& own, const auto& quads) {
+                   const engine::SideFriction f = engine::LiftingSurfaceFriction(
+                       piece.planform, own, Slice(cp_lower, quads), Slice(cp_upper, quads), Slice(theta_lower, quads),
+                       Slice(theta_upper, quads), flight, mach, run.job.flow.gamma, run.ref.length);
+                   for (std::size_t j = 0; j < quads.size(); ++j) friction[quads[j]] = f.lower[j] + f.upper[j];
+                 });
     const std::vector<double> none(normal.size(), 0.0);
-    ca_friction = Integrate(run.plane, run.s, ms.mesh, none, {}, run.ref, friction).total.CA;
+    ca_friction = Integrate(run.plane, ms.mesh, none, {}, run.ref, friction).total.CA;
   }
-  const SurfaceLoads loads = Integrate(run.plane, run.s, ms.mesh, normal, axial, run.ref, friction);
+  const SurfaceLoads loads = Integrate(run.plane, ms.mesh, normal, axial, run.ref, friction);
   engine::BodyLoads l = loads.total;
   engine::AddWindAxisLoads(l, alpha, beta);
   r.CN = l.CN, r.CA = l.CA, r.CY = l.CY, r.CL = l.CL, r.CD = l.CD;
@@ -409,32 +531,31 @@ void SteadyLoads(const SurfaceRun& run, const MachSolution& ms, double mach, con
   r.CA_friction = ca_friction;
   r.CA_pressure = l.CA - ca_friction;
   r.xcp = std::abs(l.CN) > 1e-9 ? run.ref.moment_center.x() / run.ref.length - l.Cm / l.CN : xcp_row;
-  for (int c = 0; c < run.s.count; ++c) {
+  const std::vector<std::string> names = run.plane.Names();
+  for (std::size_t c = 0; c < names.size(); ++c) {
     const engine::BodyLoads& lc = loads.per_surface[c];
-    r.components.push_back({run.plane.names[c], lc.CN, lc.CA, lc.CY, lc.Cm, lc.Cn, lc.Cl, loads.hinge[c]});
+    r.components.push_back({names[c], lc.CN, lc.CA, lc.CY, lc.Cm, lc.Cn, lc.Cl, loads.hinge[c]});
   }
 }
 
 // The motions about the case's mean state (the correction linearized there), and the generalized
 // forces Q_ij over the motions (GeneralizedForce).
 void MotionLoads(const SurfaceRun& run, const MachSolution& ms, const std::vector<MotionSolution>& motions, double mach,
-                 const std::vector<double>& incidence, double a_free, double a_deflection, CaseResult& r) {
+                 const std::vector<double>& incidence, const std::vector<double>& mean_lift, CaseResult& r) {
   engine::LoadReference about_pivot = run.ref;
   about_pivot.moment_center = {run.job.motion.pivot.value_or(run.ref.moment_center.x()), 0, 0};
   std::vector<ComplexLoads> at_pivot;
   bool detached = false;
-  std::vector<double> mean_lift(ms.unit.size());
-  for (std::size_t i = 0; i < mean_lift.size(); ++i)
-    mean_lift[i] = a_free * ms.unit[i] + a_deflection * ms.deflection[i];
   const Linearization lin =
-      Linearize(run.plane.planform, ms, incidence, mean_lift, run.corrected, mach, run.job.flow.gamma, &detached);
+      Linearize(run.plane, ms, incidence, mean_lift, run.corrected, mach, run.job.flow.gamma, &detached);
+  const std::vector<std::string> names = run.plane.Names();
   std::vector<std::vector<std::complex<double>>> normal;  // each motion's normal pressure
   for (const MotionSolution& m : motions) {
     const std::vector<std::complex<double>>& cp = normal.emplace_back(Linearized(lin, m.dcp, m.incidence));
-    const ComplexLoads l = IntegrateComplex(run.plane, run.s, ms.mesh, cp, run.ref);
+    const ComplexLoads l = IntegrateComplex(run.plane, ms.mesh, cp, run.ref);
     r.motions.push_back({m.name, l.CN, l.CA, l.CY, l.Cm, l.Cn, l.Cl, std::nullopt, {}});
-    for (int c = 0; c < run.s.count; ++c) r.motions.back().component_Ch.emplace_back(run.plane.names[c], l.hinge[c]);
-    at_pivot.push_back(IntegrateComplex(run.plane, run.s, ms.mesh, cp, about_pivot));
+    for (std::size_t c = 0; c < names.size(); ++c) r.motions.back().component_Ch.emplace_back(names[c], l.hinge[c]);
+    at_pivot.push_back(IntegrateComplex(run.plane, ms.mesh, cp, about_pivot));
   }
   if (detached && r.message.empty())
     r.message = fmt::format(
@@ -457,18 +578,19 @@ void MotionLoads(const SurfaceRun& run, const MachSolution& ms, const std::vecto
   }
 }
 
-// The cases of one planar table (one or two surfaces in one plane), on the job's reference.
-RunResult RunPlane(const Job& job, const SurfaceSpec& s, const engine::LoadReference& ref, SurfacePlane plane,
-                   bool cruciform = false) {
-  SurfaceRun run{job,          s,  std::move(plane), ref, job.method.model == "unified", s.deflection_deg * kDeg,
-                 std::nullopt, {}, cruciform};
+// The cases of one plane's tables (one or two surfaces each, one behind another), on the job's
+// reference.
+RunResult RunPlane(const Job& job, const engine::LoadReference& ref, SurfacePlane plane, bool cruciform = false) {
+  SurfaceRun run{job, std::move(plane), ref, job.method.model == "unified", std::nullopt, {}, cruciform};
   if (job.flow.flight.Viscous()) run.flight = FlightConditionOf(job.flow.flight);
+  // Modes span one table (job.cpp refuses them on several).
+  const SurfacePiece& first = run.plane.pieces.front();
   if (job.Unsteady())
     for (const ModeSpec& m : job.motion.modes)
       run.modes.push_back(
           {m.name, engine::PlaneModeSpline(
                        m.grids.empty() ? engine::ReadPointModeFile(m.file) : engine::ReadGridMode(m.file, m.grids),
-                       run.plane.planform, run.plane.span_dir, run.plane.normal, s.name)});
+                       first.planform, run.plane.span_dir, run.plane.normal, first.spec->name)});
   RunResult out;
   out.reference_area = ref.area;
   out.reference_length = ref.length;
@@ -490,16 +612,20 @@ RunResult RunPlane(const Job& job, const SurfaceSpec& s, const engine::LoadRefer
         // span turns its normal n to n cos δ + x̂ sin δ, so its own incidence is
         // (V̂·n) cos δ + V̂_x sin δ.
         const Eigen::Vector3d v = engine::FlowDirectionOf(a, b).v;
-        const double a_free = v.dot(run.plane.normal) * std::cos(run.delta), a_deflection = v.x() * std::sin(run.delta);
+        const PieceIncidence pieces = IncidenceOf(run.plane, v);
+        double largest = 0;
+        for (std::size_t k = 0; k < pieces.free.size(); ++k)
+          largest = std::max(largest, std::abs(pieces.free[k]) + std::abs(pieces.deflection[k]));
         try {
-          const std::vector<double> incidence = PanelIncidence(run, ms, a_free, a_deflection);
-          SteadyLoads(run, ms, mach, incidence, a_free, a_deflection, a, b, d.xcp, r);
-          if (!motions.empty()) MotionLoads(run, ms, motions, mach, incidence, a_free, a_deflection, r);
-          if (r.message.empty() && std::abs(a_free) + std::abs(a_deflection) > std::sin(15 * kDeg))
+          const std::vector<double> incidence = PanelIncidence(run, ms, pieces);
+          const std::vector<double> mean_lift = MeanLift(ms, pieces);
+          SteadyLoads(run, ms, mach, incidence, mean_lift, a, b, d.xcp, r);
+          if (!motions.empty()) MotionLoads(run, ms, motions, mach, incidence, mean_lift, r);
+          if (r.message.empty() && largest > std::sin(15 * kDeg))
             r.message = "incidence beyond 15 deg: thin-surface theory without leading-edge separation";
           // The wind along the span skews the planform against it; the Mach cones follow x here.
           const double skew = v.dot(run.plane.span_dir);
-          if (std::abs(skew) > 1e-9 && std::abs(a_free) + std::abs(a_deflection) > 1e-12)
+          if (std::abs(skew) > 1e-9 && largest > 1e-12)
             r.message += fmt::format(
                 "{}the wind along the span ({:.2f} deg) skews the planform against it, which is not modelled (the "
                 "Mach cones follow the body axis): the rolling moment of a swept surface in sideslip, of the order "
@@ -516,11 +642,20 @@ RunResult RunPlane(const Job& job, const SurfaceSpec& s, const engine::LoadRefer
   return out;
 }
 
+// "a", "a and b", "a, b and c".
+std::string Listed(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  return out;
+}
+
 // The two planes' messages, each said once and named by its fins where they differ.
-std::string JoinMessages(const std::string& a, const std::string& b, const std::string& name) {
+std::string JoinMessages(const std::string& a, const std::string& b, const std::string& first,
+                         const std::string& second) {
   if (a == b) return a;
-  std::string out = a.empty() ? "" : fmt::format("{0}_1 and {0}_3: {1}", name, a);
-  if (!b.empty()) out += fmt::format("{0}{1}_2 and {1}_4: {2}", out.empty() ? "" : "; ", name, b);
+  std::string out = a.empty() ? "" : fmt::format("{}: {}", first, a);
+  if (!b.empty()) out += fmt::format("{}{}: {}", out.empty() ? "" : "; ", second, b);
   return out;
 }
 
@@ -532,7 +667,8 @@ double CentreOfPressure(const engine::LoadReference& ref, double CN, double Cm, 
 // A cruciform's loads from its two perpendicular planar wings, solved apart (docs/lifting-surfaces.md,
 // "Cruciform"): every load, motion and generalized force is their sum; the components interleave
 // as the fins lie in roll (name_1 and name_3 in the first plane, name_2 and name_4 in the second).
-RunResult CruciformOf(RunResult a, const RunResult& b, const engine::LoadReference& ref, const std::string& name) {
+RunResult CruciformOf(RunResult a, const RunResult& b, const engine::LoadReference& ref, const std::string& first,
+                      const std::string& second) {
   auto interleave = [](auto& x, const auto& y) {
     auto out = x;
     out.clear();
@@ -543,7 +679,7 @@ RunResult CruciformOf(RunResult a, const RunResult& b, const engine::LoadReferen
     DerivativeRow& x = a.derivatives[i];
     const DerivativeRow& y = b.derivatives[i];
     if (y.status != "ok") x.status = y.status;
-    x.message = JoinMessages(x.message, y.message, name);
+    x.message = JoinMessages(x.message, y.message, first, second);
     x.CN_alpha += y.CN_alpha, x.Cm_alpha += y.Cm_alpha;
     x.xcp = CentreOfPressure(ref, x.CN_alpha, x.Cm_alpha, x.xcp);
     if (x.sideslip && y.sideslip)
@@ -563,7 +699,7 @@ RunResult CruciformOf(RunResult a, const RunResult& b, const engine::LoadReferen
     CaseResult& x = a.cases[i];
     const CaseResult& y = b.cases[i];
     if (y.status != "ok") x.status = y.status;
-    x.message = JoinMessages(x.message, y.message, name);
+    x.message = JoinMessages(x.message, y.message, first, second);
     x.CN += y.CN, x.CA += y.CA, x.CY += y.CY, x.CL += y.CL, x.CD += y.CD;
     x.Cm += y.Cm, x.Cn += y.Cn, x.Cl += y.Cl;
     x.CA_pressure += y.CA_pressure, x.CA_friction += y.CA_friction, x.CA_base += y.CA_base;
@@ -585,26 +721,41 @@ RunResult CruciformOf(RunResult a, const RunResult& b, const engine::LoadReferen
 }  // namespace
 
 RunResult RunSurfaceJob(const Job& job) {
-  if (job.body.kind != "none" || job.surfaces.size() != 1)
-    throw JobError(
-        fmt::format("{}: isolated lifting surfaces need [body] kind = \"none\" and one [[surface]] table", job.path));
-  const SurfaceSpec& s = job.surfaces.front();
+  if (job.body.kind != "none" || job.surfaces.empty())
+    throw JobError(fmt::format(
+        "{}: isolated lifting surfaces need [body] kind = \"none\" and at least one [[surface]] table", job.path));
+  // job.cpp admits several tables only in one plane (or one cruciform's pair of planes): the same
+  // count and roll_deg, one behind another.
+  const SurfaceSpec& largest = *std::max_element(
+      job.surfaces.begin(), job.surfaces.end(),
+      [](const SurfaceSpec& a, const SurfaceSpec& b) { return a.count * a.Area() < b.count * b.Area(); });
   engine::LoadReference ref;
-  ref.area = job.reference.area.value_or(s.count * s.Area());
-  ref.length = job.reference.length.value_or(s.MeanAerodynamicChord());
+  double area = 0;
+  for (const SurfaceSpec& s : job.surfaces) area += s.count * s.Area();
+  ref.area = job.reference.area.value_or(area);
+  ref.length = job.reference.length.value_or(largest.MeanAerodynamicChord());
   ref.moment_center = {job.reference.moment_center[0], job.reference.moment_center[1], job.reference.moment_center[2]};
-  if (s.count != 4) return RunPlane(job, s, ref, MakePlane(s));
+  const SurfaceSpec& s = job.surfaces.front();
+  std::vector<const SurfaceSpec*> specs;
+  for (const SurfaceSpec& t : job.surfaces) specs.push_back(&t);
+  if (s.count != 4) return RunPlane(job, ref, MakePlane(specs, s.roll_deg));
   // A cruciform: two planar wings, the second turned 90 deg in roll (job.cpp admits only what
   // leaves their lifting flows uncoupled: fins meeting at the axis, no deflection, no roll, no
-  // modes); their thickness waves cross (MachSolution::induced_cp).
-  SurfaceSpec first = s, second = s;
-  first.count = second.count = 2;
-  second.roll_deg = s.roll_deg + 90;
-  SurfacePlane p1 = MakePlane(first), p2 = MakePlane(second);
-  p1.names = {s.name + "_1", s.name + "_3"};
-  p2.names = {s.name + "_2", s.name + "_4"};
-  return CruciformOf(RunPlane(job, first, ref, std::move(p1), true), RunPlane(job, second, ref, std::move(p2), true),
-                     ref, s.name);
+  // modes); their thickness waves cross (MachSolution::induced_cp). Each table's fins are
+  // name_1 and name_3 in the first plane, name_2 and name_4 in the second.
+  std::vector<SurfaceSpec> planar(job.surfaces.begin(), job.surfaces.end());
+  for (SurfaceSpec& t : planar) t.count = 2;
+  std::vector<const SurfaceSpec*> first_specs;
+  for (const SurfaceSpec& t : planar) first_specs.push_back(&t);
+  SurfacePlane p1 = MakePlane(first_specs, s.roll_deg), p2 = MakePlane(first_specs, s.roll_deg + 90);
+  for (std::size_t k = 0; k < planar.size(); ++k) {
+    const std::string& name = planar[k].name;
+    p1.pieces[k].names = {name + "_1", name + "_3"};
+    p2.pieces[k].names = {name + "_2", name + "_4"};
+  }
+  const std::string first = Listed(p1.Names()), second = Listed(p2.Names());
+  return CruciformOf(RunPlane(job, ref, std::move(p1), true), RunPlane(job, ref, std::move(p2), true), ref, first,
+                     second);
 }
 
 }  // namespace hypan::batch

@@ -897,6 +897,15 @@ class Cli(unittest.TestCase):
                 '[flow]\nmach = [1.3, 6]\nalpha_deg = [0, 4]\n[reference]\nmoment_center = [0.5, 0, 0]\n')
         self.fuzz_job(base, 20261224, fuzz_trials(80))
 
+    def test_mutated_tandem_surface_jobs_never_crash_or_hang(self):
+        # Two tables one behind another (a deflected canard ahead of a tail), with pitch and plunge.
+        base = ('[body]\nkind = "none"\n[[surface]]\nname = "c"\nroot_chord = 0.5\nspan = 0.4\ncount = 2\n'
+                'deflection_deg = 3\nchordwise_panels = 5\nspanwise_panels = 5\n[[surface]]\nname = "t"\n'
+                'root_chord = 0.6\ntip_chord = 0.3\nspan = 0.7\nx_root_le = 1\ncount = 2\nchordwise_panels = 5\n'
+                'spanwise_panels = 5\n[flow]\nmach = [1.6, 6]\nalpha_deg = [0, 4]\nk = 0.1\n'
+                '[motion]\nrigid = ["pitch", "plunge"]\n')
+        self.fuzz_job(base, 20261227, fuzz_trials(30))
+
     def test_mutated_cruciform_jobs_and_surface_mode_files_never_crash_or_hang(self):
         import random
         base = ('[body]\nkind = "none"\n[[surface]]\nname = "f"\nroot_chord = 1\ntip_chord = 0.5\nspan = 0.7\n'
@@ -1697,6 +1706,58 @@ class Cli(unittest.TestCase):
                 for key in ("CN_alpha", "Cm_alpha", "CY_beta", "Cn_beta", "Cmq_plus_Cmalphadot"):
                     self.assertAlmostEqual(rows[roll][mach][key] / d[key], 1, delta=1e-9, msg=(roll, key))
 
+    def test_tandem_surfaces_share_their_plane_and_wakes(self):
+        # A narrow canard (chord 0.6, semi-span 0.5) ahead of a wide tail (chord 0.8, semi-span
+        # 0.9, leading edge at 0.8), flat, M 1.6, linear theory, one layout with the canard's wake
+        # (engine::MeshPlanforms; TandemSurfaces.* in the validation tests). The reverse-flow
+        # theorem (Brown 1950; Ursell & Ward 1950) makes the total CN_alpha at a uniform incidence
+        # the same with the flow reversed (the wide surface ahead), although each order loses a
+        # different share to its wake; the canard, upstream of every disturbance of the tail, keeps
+        # its isolated loads (to the layouts' difference).
+        def job(surfaces, extra="", flow=""):
+            text = '[body]\nkind = "none"\n'
+            for name, chord, span, x in surfaces:
+                text += (f'[[surface]]\nname = "{name}"\nroot_chord = {chord}\nspan = {span}\nx_root_le = {x}\n'
+                         'count = 2\nchordwise_panels = 16\nspanwise_panels = 16\n')
+            text += ('[flow]\nmach = 1.6\nalpha_deg = [0, 2]\n' + flow + '[method]\nmodel = "linear"\n'
+                     '[reference]\narea = 2\nlength = 1\nmoment_center = [0.8, 0, 0]\n' + extra)
+            p = run("run", self.write_job(text), "--json")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            return json.loads(p.stdout)
+        canard, tail = ("canard", 0.6, 0.5, 0), ("tail", 0.8, 0.9, 0.8)
+        forward = job([canard, tail])
+        reverse = job([("tail", 0.8, 0.9, 0), ("canard", 0.6, 0.5, 1.0)])
+        alone = {name: job([s]) for name, s in (("canard", canard), ("tail", tail))}
+        cn = {key: j["derivatives"][0]["CN_alpha"] for key, j in
+              (("forward", forward), ("reverse", reverse), ("canard", alone["canard"]), ("tail", alone["tail"]))}
+        self.assertAlmostEqual(cn["forward"] / cn["reverse"], 1, delta=2e-3)  # measured 1.5e-4
+        self.assertLess(cn["forward"] / (cn["canard"] + cn["tail"]), 0.95)  # the wake costs the tail 10 %
+        case = forward["cases"][1]
+        self.assertEqual(["canard_1", "canard_2", "tail_1", "tail_2"], list(case["components"]))
+        isolated = alone["canard"]["cases"][1]["components"]
+        self.assertAlmostEqual(case["components"]["canard_1"]["CN"] / isolated["canard_1"]["CN"], 1, delta=5e-3)
+        parts = sum(c["CN"] for c in case["components"].values())
+        self.assertAlmostEqual(parts / case["CN"], 1, delta=1e-12)
+        # The moment about 0.8 and x_cp follow the parts: a canard's lift ahead of the centre.
+        self.assertLess(forward["derivatives"][0]["Cm_alpha"], 0)
+        # A deflected canard (count = 2: a roll control) rolls the tail through its wake, which the
+        # isolated tail would not feel; pitch and plunge about the centre are damped.
+        pitching = job([canard, tail], '[motion]\nrigid = ["pitch", "plunge"]\n', "k = 0.1\n")
+        self.assertLess(pitching["derivatives"][0]["Cmq_plus_Cmalphadot"], 0)
+        deflected = self.write_job(
+            '[body]\nkind = "none"\n[[surface]]\nname = "canard"\nroot_chord = 0.6\nspan = 0.5\ncount = 2\n'
+            'deflection_deg = 5\nchordwise_panels = 12\nspanwise_panels = 12\n[[surface]]\nname = "tail"\n'
+            'root_chord = 0.8\nspan = 0.9\nx_root_le = 0.8\ncount = 2\nchordwise_panels = 12\nspanwise_panels = 12\n'
+            '[flow]\nmach = 1.6\nalpha_deg = 0\n[method]\nmodel = "linear"\n')
+        p = run("run", deflected, "--json")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        c = json.loads(p.stdout)["cases"][0]["components"]
+        canard_roll = c["canard_1"]["Cl"] + c["canard_2"]["Cl"]
+        tail_roll = c["tail_1"]["Cl"] + c["tail_2"]["Cl"]
+        self.assertGreater(abs(canard_roll), 1e-3)
+        self.assertGreater(abs(tail_roll), 0.05 * abs(canard_roll))
+        self.assertAlmostEqual(c["tail_1"]["CN"], -c["tail_2"]["CN"], places=12)  # antisymmetric
+
     def test_a_thick_cruciforms_fins_meet_each_others_waves(self):
         # Each wing's thickness waves cross the other's fins (the same Cp on both of their sides,
         # checked against the two-dimensional waves in LiftingSurface.ThicknessPressureOffThePlane*).
@@ -1918,7 +1979,12 @@ class Cli(unittest.TestCase):
                 (base + 'root_chord = 2\n' + flow, "root_chord"),
                 (base + 'chordwise_panels = 500\n' + flow, "chordwise_panels"),
                 (base + 'spam = 1\n' + flow, "did you mean 'span'"),
-                (base + '[[surface]]\nroot_chord = 1\nspan = 1\n' + flow, "more than one"),
+                (base + '[[surface]]\nroot_chord = 1\nspan = 1\n' + flow, "overlaps"),
+                (base + '[[surface]]\nroot_chord = 1\nspan = 1\nx_root_le = 2\nroll_deg = 90\n' + flow,
+                 "several planes"),
+                (base + '[[surface]]\nroot_chord = 1\nspan = 1\nx_root_le = 2\ncount = 2\n' + flow, "several planes"),
+                (base + '[[surface]]\nroot_chord = 1\nspan = 1\nx_root_le = 2\n' + flow + 'k = 0.1\n[motion]\n'
+                 'modes = [{ name = "m1", file = "' + (SOURCE / "README.md").as_posix() + '" }]\n', "modes of several"),
                 (base + 'sweep_deg = 60\n' + '[flow]\nmach = 1.1\n', None)]:
             p = run("run", self.write_job(text))
             if words is None:  # a subsonic trailing edge at M 1.1: the Mach number fails, named

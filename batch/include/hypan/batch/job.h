@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "hypan/engine/geometry/bodies.h"
+#include "hypan/engine/lifting/planar_lifting_surface.h"
 
 namespace hypan::batch {
 
@@ -174,6 +175,9 @@ struct SurfaceSpec {
   double Area() const { return 0.5 * (root_chord + tip_chord) * span; }  // one surface
   double MeanAerodynamicChord() const;
 };
+// A table's planform in its plane (span coordinate along its roll direction): count = 1 from
+// root_offset outward; otherwise the planar wing (a cruciform's planes are two of them).
+engine::Planform PlanformOf(const SurfaceSpec& s);
 
 // A [body] parameter given as a sweep (list or range): every value is a body of its own.
 struct BodySweepAxis {

@@ -18,9 +18,10 @@
 // at the mid-points of its upstream and downstream edges: its integral over a chordwise strip is
 // then 4 Δy φ(trailing edge)/U exactly (the sum telescopes), the lift of linear theory.
 //
-// Axes: x downstream, y spanwise, z up (lift positive along +z for a > 0). The wake is not
-// modelled, so a subsonic trailing edge (one whose downstream Mach cones reach the surface) is
-// refused.
+// Axes: x downstream, y spanwise, z up (lift positive along +z for a > 0). A planform's own wake
+// matters only to surfaces behind it in the plane (MeshPlanforms); a subsonic trailing edge (one
+// whose downstream Mach cones reach its own surface) is refused.
+#include <cmath>
 #include <complex>
 #include <cstddef>
 #include <vector>
@@ -69,12 +70,39 @@ struct LiftingSurfaceMesh {
   std::vector<StripQuad> surface;    // the planform's quads, chordwise runs strip by strip
   std::vector<StripQuad> diaphragm;  // the disturbed plane outside the planform where Δφ = 0
   double B = 0;                      // sqrt(M^2 - 1) the diaphragm was laid out for
+  // Several planforms in one plane (MeshPlanforms): which one each surface quad belongs to, and
+  // per diaphragm quad NaN where the plane carries no sheet (φ = 0 there) or, in the wake behind
+  // a trailing edge, the x of that edge at the quad's centroid span: the wake carries no pressure
+  // jump, so φ there is the edge's, carried along the stream. Both empty for one planform.
+  std::vector<int> surface_piece;
+  std::vector<double> wake_from_x;
+  bool IsWake(std::size_t diaphragm_quad) const {
+    return !wake_from_x.empty() && !std::isnan(wake_from_x[diaphragm_quad]);
+  }
+  int PieceOf(std::size_t surface_quad) const { return surface_piece.empty() ? 0 : surface_piece[surface_quad]; }
 };
 // The diaphragm's system is dense: beyond this many quads (a 460 MB matrix) a layout is refused.
 inline constexpr std::size_t kMaxDiaphragmQuads = 7500;
 // Throws InputError("mach", ...) for M <= 1, InputError("planform", ...) for a subsonic trailing
 // edge, a degenerate planform or more than kMaxDiaphragmQuads diaphragm quads.
 LiftingSurfaceMesh MeshPlanform(const Planform& p, double mach, const LiftingMeshOptions& options = {});
+
+// Planforms in one plane, one behind another (a canard or wing ahead of a tail; tandem surfaces),
+// laid out together: the spanwise strips are every planform's own, merged; along a strip the
+// disturbed plane ahead of the first leading edge is diaphragm, the planforms' quads follow, and
+// behind each trailing edge lies its wake (docs/lifting-surfaces.md, "Tandem surfaces"), out to
+// the last trailing edge. One planform gives MeshPlanform's layout. Throws as MeshPlanform does,
+// and InputError("planform", ...) for planforms that overlap.
+LiftingSurfaceMesh MeshPlanforms(const std::vector<Planform>& pieces, double mach,
+                                 const LiftingMeshOptions& options = {});
+// The same with each planform's own panel counts (the runs off the planforms take the finest).
+LiftingSurfaceMesh MeshPlanforms(const std::vector<Planform>& pieces, double mach,
+                                 const std::vector<LiftingMeshOptions>& options);
+// Throws InputError("planform", ...) naming the first two planforms (from 1) that overlap.
+void CheckPlanformsApart(const std::vector<Planform>& pieces);
+// The quads of one planform of a MeshPlanforms layout, in their order, without the diaphragm: the
+// per-planform quantities (section slopes, the correction's edge sweeps, friction) take it.
+LiftingSurfaceMesh PieceMesh(const LiftingSurfaceMesh& mesh, int piece);
 
 struct PlanarLiftingSolution {
   std::vector<double> delta_cp;          // per surface quad, Cp_lower - Cp_upper
@@ -85,6 +113,10 @@ struct PlanarLiftingSolution {
 // `incidence`: the local incidence a = -w/U of each surface quad [rad] (a flat plate at α:
 // all α). Linear in it.
 PlanarLiftingSolution SolvePlanarLifting(const LiftingSurfaceMesh& mesh, const std::vector<double>& incidence);
+// Several incidence patterns on one layout at once: its system assembled and factored once, each
+// evaluation point's influences taken once.
+std::vector<PlanarLiftingSolution> SolvePlanarLifting(const LiftingSurfaceMesh& mesh,
+                                                      const std::vector<std::vector<double>>& incidences);
 
 // The harmonic problem, time factor e^{iωt}, reduced frequency k = ω/U on the mesh's length unit
 // (docs/lifting-surfaces.md, "Harmonic"): the frequency-domain source integral
