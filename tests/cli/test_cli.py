@@ -1757,6 +1757,25 @@ class Cli(unittest.TestCase):
         self.assertGreater(abs(canard_roll), 1e-3)
         self.assertGreater(abs(tail_roll), 0.05 * abs(canard_roll))
         self.assertAlmostEqual(c["tail_1"]["CN"], -c["tail_2"]["CN"], places=12)  # antisymmetric
+        # Tandem cruciforms (count = 4 tables): two uncoupled planar tandem systems (docs, "Cruciform"),
+        # so on one reference the pitch plane's CN_alpha is the planar pair's at every roll angle, and
+        # in yaw the pair is its own pitch.
+        planar = cn["forward"]
+        for roll in (0, 45):
+            text = ('[body]\nkind = "none"\n'
+                    + "".join(f'[[surface]]\nname = "{n}"\nroot_chord = {ch}\nspan = {sp}\nx_root_le = {x}\n'
+                              f'count = 4\nroll_deg = {roll}\nchordwise_panels = 16\nspanwise_panels = 16\n'
+                              for n, ch, sp, x in (canard, tail))
+                    + '[flow]\nmach = 1.6\nbeta_deg = [0, 2]\n[method]\nmodel = "linear"\n'
+                      '[reference]\narea = 2\nlength = 1\nmoment_center = [0.8, 0, 0]\n')
+            p = run("run", self.write_job(text), "--json")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            j = json.loads(p.stdout)
+            d = j["derivatives"][0]
+            self.assertAlmostEqual(d["CN_alpha"] / planar, 1, delta=1e-9, msg=roll)
+            self.assertAlmostEqual(d["CY_beta"] / -planar, 1, delta=1e-9, msg=roll)
+            self.assertEqual([f"{n}_{i}" for n in ("canard", "tail") for i in range(1, 5)],
+                             list(j["cases"][0]["components"]))
 
     def test_a_thick_cruciforms_fins_meet_each_others_waves(self):
         # Each wing's thickness waves cross the other's fins (the same Cp on both of their sides,
