@@ -57,6 +57,7 @@ add_library(hypan_engine STATIC
   src/viscous/displacement_body.cpp
   src/viscous/vertex_graph.cpp
   src/lifting/planar_lifting_surface.cpp
+  src/lifting/planform_layout.cpp
   src/lifting/flat_plate.cpp
   src/lifting/surface_correction.cpp
   src/lifting/lifting_surface_friction.cpp

@@ -44,6 +44,8 @@ struct PlanformStation {
 struct Planform {
   std::vector<PlanformStation> stations;
   double Area() const;
+  // The leading and trailing edges at span position y, in [first y, last y].
+  PlanformStation At(double y) const;
   // |dx_le/dy| of the leading-edge segment at span position y: tan of its sweep.
   double LeadingEdgeTan(double y) const;
 };
