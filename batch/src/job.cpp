@@ -621,9 +621,6 @@ void ParseSurfaces(const Reader& r, const toml::table& root, JobPurpose purpose,
     job.surfaces.push_back(s);
   }
   if (purpose != JobPurpose::kRun) return;
-  if (job.surfaces.size() > 1 && job.Unsteady() && !job.motion.modes.empty())
-    r.Fail(root["motion"]["modes"].node()->source(),
-           "modes of several [[surface]] tables are not built yet: modes of one table, or the rigid motions");
   const bool cruciform =
       std::any_of(job.surfaces.begin(), job.surfaces.end(), [](const SurfaceSpec& s) { return s.count == 4; });
   if (cruciform && job.Unsteady()) {

@@ -84,7 +84,7 @@ SurfacePlane MakePlane(const std::vector<const SurfaceSpec*>& specs, double roll
   return p;
 }
 
-// Calls f(piece, its quads alone, their indices in the plane's layout) for each table: what each
+// Calls f(k, piece, its quads alone, their indices in the plane's layout) for each table k: what each
 // table's own planform decides (section slopes, edge sweeps, friction from its leading edge).
 template <class F>
 void ForEachPiece(const SurfacePlane& p, const engine::LiftingSurfaceMesh& m, F&& f) {
@@ -92,7 +92,7 @@ void ForEachPiece(const SurfacePlane& p, const engine::LiftingSurfaceMesh& m, F&
     std::vector<std::size_t> quads;
     for (std::size_t i = 0; i < m.surface.size(); ++i)
       if (m.PieceOf(i) == static_cast<int>(k)) quads.push_back(i);
-    f(p.pieces[k], engine::PieceMesh(m, static_cast<int>(k)), quads);
+    f(k, p.pieces[k], engine::PieceMesh(m, static_cast<int>(k)), quads);
   }
 }
 template <class T>
@@ -192,10 +192,12 @@ MachSolution SolveMach(const SurfacePlane& p, double mach, bool cruciform) {
   ms.mesh = engine::MeshPlanforms(planforms, mach, options);
   const std::size_t n = ms.mesh.surface.size();
   ms.slope.assign(n, 0.0);
-  ForEachPiece(p, ms.mesh, [&](const SurfacePiece& piece, const engine::LiftingSurfaceMesh& own, const auto& quads) {
-    const SurfaceSpec& s = *piece.spec;
-    Scatter(engine::SectionSlopes(piece.planform, own, AirfoilOf(s.airfoil), s.thickness_ratio), quads, ms.slope);
-  });
+  ForEachPiece(p, ms.mesh,
+               [&](std::size_t, const SurfacePiece& piece, const engine::LiftingSurfaceMesh& own, const auto& quads) {
+                 const SurfaceSpec& s = *piece.spec;
+                 Scatter(engine::SectionSlopes(piece.planform, own, AirfoilOf(s.airfoil), s.thickness_ratio), quads,
+                         ms.slope);
+               });
   ms.thickness_cp = thick ? engine::SolvePlanarThickness(ms.mesh, ms.slope) : std::vector<double>(n, 0.0);
   // The other wing's points (x, s) lie at y = 0, height |s| in this wing's frame.
   if (cruciform && thick) ms.induced_cp = engine::PlanarThicknessCpOff(ms.mesh, ms.slope, ms.mesh, 0, 1);
@@ -259,21 +261,23 @@ engine::SideRatios PlaneRatios(const SurfacePlane& p, const MachSolution& ms, do
                                const std::vector<double>& incidence, engine::CorrectionKind kind) {
   const std::size_t n = ms.mesh.surface.size();
   engine::SideRatios out{std::vector<double>(n, 1.0), std::vector<double>(n, 1.0)};
-  ForEachPiece(p, ms.mesh, [&](const SurfacePiece& piece, const engine::LiftingSurfaceMesh& own, const auto& quads) {
-    const engine::SideRatios r = engine::ExactSurfaceRatios(piece.planform, own, mach, gamma, Slice(incidence, quads),
-                                                            Slice(ms.slope, quads), kind);
-    Scatter(r.lower, quads, out.lower);
-    Scatter(r.upper, quads, out.upper);
-    if (r.detached_angle_deg > out.detached_angle_deg)
-      out.detached_angle_deg = r.detached_angle_deg, out.detached_mach = r.detached_mach;
-  });
+  ForEachPiece(p, ms.mesh,
+               [&](std::size_t, const SurfacePiece& piece, const engine::LiftingSurfaceMesh& own, const auto& quads) {
+                 const engine::SideRatios r = engine::ExactSurfaceRatios(
+                     piece.planform, own, mach, gamma, Slice(incidence, quads), Slice(ms.slope, quads), kind);
+                 Scatter(r.lower, quads, out.lower);
+                 Scatter(r.upper, quads, out.upper);
+                 if (r.detached_angle_deg > out.detached_angle_deg)
+                   out.detached_angle_deg = r.detached_angle_deg, out.detached_mach = r.detached_mach;
+               });
   return out;
 }
 
-// A mode given at points: its spline over the table's plane (engine/lifting/surface_mode.h).
+// A mode given at points: a spline over each table's own points in the plane
+// (engine/lifting/surface_mode.h; one table's splines all its points).
 struct SurfaceMode {
   std::string name;
-  engine::PlaneModeSpline spline;
+  std::vector<engine::PlaneModeSpline> splines;  // per table
 };
 
 // The motions of a harmonic group at reduced frequency k (on L_ref), each one's normal
@@ -313,7 +317,13 @@ std::vector<MotionSolution> SolveMotions(const SurfacePlane& p, const engine::Li
         std::vector<double>(mesh.surface.size(), f.rotation.cross(Eigen::Vector3d::UnitX()).dot(p.normal)));
   }
   for (const SurfaceMode& mode : modes) {
-    engine::PlaneModeField f = mode.spline.On(mesh);
+    engine::PlaneModeField f{std::vector<double>(mesh.surface.size()), std::vector<double>(mesh.surface.size())};
+    ForEachPiece(p, mesh,
+                 [&](std::size_t k, const SurfacePiece&, const engine::LiftingSurfaceMesh& own, const auto& quads) {
+                   const engine::PlaneModeField part = mode.splines[k].On(own);
+                   Scatter(part.w, quads, f.w);
+                   Scatter(part.dw_dx, quads, f.dw_dx);
+                 });
     add(MotionSolution{mode.name, false, std::move(f.w), {}, {}}, f.dw_dx);
   }
   return out;
@@ -514,7 +524,7 @@ void SteadyLoads(const SurfaceRun& run, const MachSolution& ms, double mach, con
     // Each table's boundary layers from its own leading edges.
     friction.assign(normal.size(), 0.0);
     ForEachPiece(run.plane, ms.mesh,
-                 [&](const SurfacePiece& piece, const engine::LiftingSurfaceMesh& own, const auto& quads) {
+                 [&](std::size_t, const SurfacePiece& piece, const engine::LiftingSurfaceMesh& own, const auto& quads) {
                    const engine::SideFriction f = engine::LiftingSurfaceFriction(
                        piece.planform, own, Slice(cp_lower, quads), Slice(cp_upper, quads), Slice(theta_lower, quads),
                        Slice(theta_upper, quads), flight, mach, run.job.flow.gamma, run.ref.length);
@@ -583,14 +593,23 @@ void MotionLoads(const SurfaceRun& run, const MachSolution& ms, const std::vecto
 RunResult RunPlane(const Job& job, const engine::LoadReference& ref, SurfacePlane plane, bool cruciform = false) {
   SurfaceRun run{job, std::move(plane), ref, job.method.model == "unified", std::nullopt, {}, cruciform};
   if (job.flow.flight.Viscous()) run.flight = FlightConditionOf(job.flow.flight);
-  // Modes span one table (job.cpp refuses them on several).
-  const SurfacePiece& first = run.plane.pieces.front();
+  // A mode's points are each table's own: split among the tables by nearness in the plane.
+  const std::vector<SurfacePiece>& pieces = run.plane.pieces;
+  std::vector<engine::Planform> planforms;
+  std::vector<std::string> names;
+  for (const SurfacePiece& piece : pieces) planforms.push_back(piece.planform), names.push_back(piece.spec->name);
   if (job.Unsteady())
-    for (const ModeSpec& m : job.motion.modes)
-      run.modes.push_back(
-          {m.name, engine::PlaneModeSpline(
-                       m.grids.empty() ? engine::ReadPointModeFile(m.file) : engine::ReadGridMode(m.file, m.grids),
-                       first.planform, run.plane.span_dir, run.plane.normal, first.spec->name)});
+    for (const ModeSpec& m : job.motion.modes) {
+      const engine::PointMode all =
+          m.grids.empty() ? engine::ReadPointModeFile(m.file) : engine::ReadGridMode(m.file, m.grids);
+      const std::vector<engine::PointMode> parts =
+          pieces.size() == 1 ? std::vector<engine::PointMode>{all}
+                             : engine::SplitModeByPlanform(all, planforms, run.plane.span_dir, names);
+      SurfaceMode mode{m.name, {}};
+      for (std::size_t k = 0; k < pieces.size(); ++k)
+        mode.splines.emplace_back(parts[k], planforms[k], run.plane.span_dir, run.plane.normal, names[k]);
+      run.modes.push_back(std::move(mode));
+    }
   RunResult out;
   out.reference_area = ref.area;
   out.reference_length = ref.length;

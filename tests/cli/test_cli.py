@@ -1777,6 +1777,57 @@ class Cli(unittest.TestCase):
             self.assertEqual([f"{n}_{i}" for n in ("canard", "tail") for i in range(1, 5)],
                              list(j["cases"][0]["components"]))
 
+    def test_a_tandem_mode_is_splined_on_each_surfaces_own_points(self):
+        # A mode over tandem surfaces: each point belongs to the table nearest it in the plane and
+        # each table is splined to its own points (engine::SplitModeByPlanform). Rigid pitch,
+        # plunge and roll given so at scattered points on a canard and a tail are the rigid motions
+        # (loads, hinge moments, generalized forces), with the unified model at incidence.
+        with tempfile.TemporaryDirectory() as d:
+            pivot = 0.9
+            canard = [((0.29 * i) % 0.6, ((0.61 * i) % 1.0) - 0.5, 0.0) for i in range(1, 25)]
+            tail = [(0.8 + (0.37 * i) % 0.8, ((0.53 * i) % 1.8) - 0.9, 0.0) for i in range(1, 40)]
+            fields = {"pitch": lambda x, y, z: (z, 0, -(x - pivot)), "plunge": lambda x, y, z: (0, 0, 0.8),  # L_ref ẑ
+                      "roll": lambda x, y, z: (0, z, -y)}
+            for name, field in fields.items():
+                with open(Path(d) / f"{name}.csv", "w") as f:
+                    for x, y, z in canard + tail:
+                        f.write(",".join(f"{v:.17g}" for v in (x, y, z, *field(x, y, z))) + "\n")
+            with open(Path(d) / "canard-only.csv", "w") as f:
+                for x, y, z in canard:
+                    f.write(f"{x:.17g},{y:.17g},0,0,0,1\n")
+            surfaces = ('[body]\nkind = "none"\n[[surface]]\nname = "canard"\nroot_chord = 0.6\nspan = 0.5\n'
+                        'count = 2\nchordwise_panels = 8\nspanwise_panels = 8\n[[surface]]\n'
+                        'name = "tail"\nroot_chord = 0.8\nspan = 0.9\nx_root_le = 0.8\ncount = 2\n'
+                        'airfoil = "double-wedge"\nthickness_ratio = 0.04\nchordwise_panels = 8\n'
+                        'spanwise_panels = 8\n[flow]\nmach = [1.6, 6]\nalpha_deg = [0, 4]\nk = 0.2\n')
+            job = Path(d) / "t.toml"
+            job.write_text(surfaces + f'[motion]\npivot = {pivot}\nrigid = ["pitch", "plunge", "roll"]\nmodes = ['
+                           + ", ".join(f'{{name = "m_{n}", file = "{n}.csv"}}' for n in fields) + "]\n")
+            p = run("run", str(job), "--json")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            cases = json.loads(p.stdout)["cases"]
+            for c in cases:
+                self.assertEqual(c["status"], "ok", c["message"])
+                names = c["gaf"]["modes"]
+                for rigid in fields:
+                    a, b = c["motions"][rigid], c["motions"]["m_" + rigid]
+                    for key in ("CN", "Cm", "Cl"):
+                        for part in ("re", "im"):
+                            self.assertAlmostEqual(b[key][part], a[key][part], delta=1e-9, msg=(rigid, key))
+                    for comp, ch in a["components"].items():
+                        self.assertAlmostEqual(b["components"][comp]["Ch"]["im"], ch["Ch"]["im"], delta=1e-9)
+                    i, j = names.index(rigid), names.index("m_" + rigid)
+                    for part in ("re", "im"):
+                        for n in range(len(names)):
+                            self.assertAlmostEqual(c["gaf"][part][j][n], c["gaf"][part][i][n], delta=1e-9)
+            self.assertGreater(abs(cases[1]["motions"]["m_pitch"]["CN"]["re"]), 0.1)
+            # Points on the canard alone leave the tail without its own: refused, naming it.
+            job.write_text(surfaces + '[motion]\nrigid = []\nmodes = [{name = "m", file = "canard-only.csv"}]\n')
+            p = run("run", str(job))
+            self.assertEqual(p.returncode, 2, p.stdout + p.stderr)
+            self.assertIn("'tail'", p.stderr)
+            self.assertIn("canard-only.csv", p.stderr)
+
     def test_a_thick_cruciforms_fins_meet_each_others_waves(self):
         # Each wing's thickness waves cross the other's fins (the same Cp on both of their sides,
         # checked against the two-dimensional waves in LiftingSurface.ThicknessPressureOffThePlane*).
@@ -2002,8 +2053,6 @@ class Cli(unittest.TestCase):
                 (base + '[[surface]]\nroot_chord = 1\nspan = 1\nx_root_le = 2\nroll_deg = 90\n' + flow,
                  "several planes"),
                 (base + '[[surface]]\nroot_chord = 1\nspan = 1\nx_root_le = 2\ncount = 2\n' + flow, "several planes"),
-                (base + '[[surface]]\nroot_chord = 1\nspan = 1\nx_root_le = 2\n' + flow + 'k = 0.1\n[motion]\n'
-                 'modes = [{ name = "m1", file = "' + (SOURCE / "README.md").as_posix() + '" }]\n', "modes of several"),
                 (base + 'sweep_deg = 60\n' + '[flow]\nmach = 1.1\n', None)]:
             p = run("run", self.write_job(text))
             if words is None:  # a subsonic trailing edge at M 1.1: the Mach number fails, named

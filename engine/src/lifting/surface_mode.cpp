@@ -1,9 +1,11 @@
 #include "hypan/engine/lifting/surface_mode.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <unordered_map>
 
@@ -135,6 +137,53 @@ kernels::InfinitePlateSpline Fit(const PointMode& mode, const Planform& planform
 }
 
 }  // namespace
+
+namespace {
+
+// Distance in the plane from (x, s) to the planform's polygon (0 on it).
+double DistanceTo(const Planform& p, double x, double s) {
+  const auto& st = p.stations;
+  if (s >= st.front().y && s <= st.back().y) {
+    const PlanformStation e = p.At(s);
+    if (x >= e.x_le && x <= e.x_te) return 0;
+  }
+  std::vector<std::array<double, 2>> ring;  // leading edge root to tip, trailing edge back
+  for (const PlanformStation& v : st) ring.push_back({v.x_le, v.y});
+  for (auto v = st.rbegin(); v != st.rend(); ++v) ring.push_back({v->x_te, v->y});
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const auto& a = ring[i];
+    const auto& b = ring[(i + 1) % ring.size()];
+    const double ex = b[0] - a[0], es = b[1] - a[1], len2 = ex * ex + es * es;
+    const double t = len2 > 0 ? std::clamp(((x - a[0]) * ex + (s - a[1]) * es) / len2, 0.0, 1.0) : 0.0;
+    d = std::min(d, std::hypot(x - a[0] - t * ex, s - a[1] - t * es));
+  }
+  return d;
+}
+
+}  // namespace
+
+std::vector<PointMode> SplitModeByPlanform(const PointMode& mode, const std::vector<Planform>& planforms,
+                                           const Eigen::Vector3d& span_dir, const std::vector<std::string>& names) {
+  std::vector<PointMode> out(planforms.size());
+  for (PointMode& m : out) m.file = mode.file;
+  for (std::size_t i = 0; i < mode.point.size(); ++i) {
+    const double x = mode.point[i].x(), s = mode.point[i].dot(span_dir);
+    std::size_t best = 0;
+    for (std::size_t k = 1; k < planforms.size(); ++k)
+      if (DistanceTo(planforms[k], x, s) < DistanceTo(planforms[best], x, s)) best = k;
+    out[best].point.push_back(mode.point[i]);
+    out[best].displacement.push_back(mode.displacement[i]);
+    out[best].line.push_back(mode.line[i]);
+  }
+  for (std::size_t k = 0; k < out.size(); ++k)
+    if (out[k].point.size() < 3)
+      throw InputError("mode", fmt::format("{}: {} of its points lie nearest [[surface]] '{}', which needs at least "
+                                           "three of its own (each surface is splined to its own points, as a "
+                                           "structural model's SPLINE cards do)",
+                                           mode.file, out[k].point.size(), names[k]));
+  return out;
+}
 
 PlaneModeSpline::PlaneModeSpline(const PointMode& mode, const Planform& planform, const Eigen::Vector3d& span_dir,
                                  const Eigen::Vector3d& normal, const std::string& surface)

@@ -34,6 +34,13 @@ PointMode ReadPointModeFile(const std::string& path);
 // given twice, or fewer than three or more than kMaxModePoints points.
 PointMode ReadGridMode(const std::string& file, const std::string& grids);
 
+// A mode given over several planforms of one plane (tandem surfaces) split into each one's points,
+// as a structural model splines each surface to its own grids: a point belongs to the planform
+// nearest it in the plane (x, X·span_dir), the one it lies on if any. Throws InputError("mode")
+// naming the file and `names[k]` when a planform gets fewer than three points.
+std::vector<PointMode> SplitModeByPlanform(const PointMode& mode, const std::vector<Planform>& planforms,
+                                           const Eigen::Vector3d& span_dir, const std::vector<std::string>& names);
+
 // The spline of a mode's normal displacement over one plane of surfaces (points projected onto
 // it: chordwise x, span coordinate X·span_dir), fitted once and evaluated on each Mach number's
 // layout.
