@@ -42,12 +42,6 @@ BENCHMARK(BM_PlanarWing)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 
-}  // namespace
-
-namespace {
-
-using namespace hypan::engine;
-
 // A cruciform's thickness waves (PlanarThicknessCpOff, the other wing's sources at this wing's
 // edge points off their plane) against the wing's own thickness problem (SolvePlanarThickness):
 // the same sums, so about the same cost. Arg: n.
@@ -99,12 +93,6 @@ BENCHMARK(BM_SurfaceModeSpline)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
-
-}  // namespace
-
-namespace {
-
-using namespace hypan::engine;
 
 // Tandem surfaces (MeshPlanforms: a canard ahead of a tail with the canard's wake, M 2, n quads per
 // chord and semi-span): the tandem job's incidence patterns (each table's unit incidence and a
