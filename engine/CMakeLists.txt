@@ -54,6 +54,7 @@ add_library(hypan_engine STATIC
   src/viscous/surface_friction.cpp
   src/viscous/boundary_layer_model.cpp
   src/viscous/base_pressure.cpp
+  src/viscous/viscous_crossflow.cpp
   src/viscous/displacement_body.cpp
   src/viscous/vertex_graph.cpp
   src/lifting/planar_lifting_surface.cpp

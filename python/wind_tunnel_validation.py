@@ -19,7 +19,6 @@ second-hand), on two meshes (issue 17's target: within 10 %).
 
 --quick runs the fineness-3 bodies only (the CTest smoke run).
 """
-import argparse
 import json
 import math
 import os
@@ -31,7 +30,7 @@ os.environ.setdefault("MPLBACKEND", "Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from unified_validation import run_job  # noqa: E402  (hypan run --json, failed cases kept)
+from unified_validation import report_arguments, run_job  # noqa: E402  (hypan run --json, failed cases kept)
 
 ROOT = Path(__file__).resolve().parent.parent
 DATA = ROOT / "python" / "data" / "tn3527_bodies.json"
@@ -110,13 +109,7 @@ def sphere_cone(hypan, tmp):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--hypan", default=str(ROOT / "build" / "bin" / "hypan"))
-    ap.add_argument("--out", default=str(ROOT / "docs" / "validation"))
-    ap.add_argument("--quick", action="store_true", help="the fineness-3 bodies only")
-    a = ap.parse_args()
-    out = Path(a.out)
-    out.mkdir(parents=True, exist_ok=True)
+    a, out = report_arguments(__doc__, "the fineness-3 bodies only")
     data = json.loads(DATA.read_text())
     col = {c: i for i, c in enumerate(data["columns"])}
     groups = {}

@@ -37,7 +37,8 @@ hypan_add_gtest(engine_unit_tests unit
   unit/loads_test.cpp
   unit/motion_test.cpp
   unit/flat_plate_test.cpp
-  unit/slender_interference_test.cpp)
+  unit/slender_interference_test.cpp
+  unit/viscous_crossflow_test.cpp)
 hypan_add_gtest(batch_unit_tests unit
   unit/job_test.cpp
   unit/cone_cases_test.cpp
@@ -113,6 +114,15 @@ add_test(NAME python_wind_tunnel_validation
                  --hypan $<TARGET_FILE:hypan> --out ${CMAKE_CURRENT_BINARY_DIR}/wind_tunnel_smoke)
 set_tests_properties(python_wind_tunnel_validation PROPERTIES LABELS slow
                      PASS_REGULAR_EXPRESSION "wrote .*wind_tunnel.md")
+
+# The normal force at incidence with the viscous crossflow (docs/validation/crossflow.md), the
+# short Arcas model at three Mach numbers (--quick; about 1.5 CPU-minutes; not under the
+# sanitizers): every job runs, no case fails and every measured point is compared.
+add_test(NAME python_crossflow_validation
+         COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/python/crossflow_validation.py --quick
+                 --hypan $<TARGET_FILE:hypan> --out ${CMAKE_CURRENT_BINARY_DIR}/crossflow_smoke)
+set_tests_properties(python_crossflow_validation PROPERTIES LABELS slow
+                     PASS_REGULAR_EXPRESSION "wrote .*crossflow.md")
 
 # The Python module, against the command (tests/python/test_python_module.py).
 if(HYPAN_BUILD_PYTHON)

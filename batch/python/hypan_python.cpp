@@ -149,6 +149,8 @@ py::dict Solve(const PyMachPoint& p, double alpha_deg, double beta_deg, bool fie
   out["CA_base"] = c.CA_base;
   out["CA_friction"] = c.friction ? c.friction->CA : 0.0;
   out["CA_pressure"] = l.CA - c.CA_base - (c.friction ? c.friction->CA : 0.0);
+  out["CN_crossflow"] = c.crossflow ? c.crossflow->CN : 0.0;  // the viscous crossflow's part
+  out["Cm_crossflow"] = c.crossflow ? c.crossflow->Cm : 0.0;
   if (c.Ch) out["Ch"] = *c.Ch;
   out["cp"] = Column(c.flow.cp);
   if (c.wall_shear) out["tau_wall"] = Column(c.wall_shear->tau);  // τ_w/q∞ per panel

@@ -65,6 +65,7 @@ struct CaseRow {
   double body[kBodyKeys];  // swept [body] and flight parameters, as columns SweptColumn(key)
   double reference_area, reference_length;
   double CA_pressure, CA_friction, CA_base;
+  double CN_crossflow, Cm_crossflow;
 };
 struct DerivativeRowH5 {
   double mach, k;
@@ -177,6 +178,7 @@ hid_t CaseType(bool with_hinge, const std::vector<std::string>& body_keys) {
   HYPAN_F(CN), HYPAN_F(CA), HYPAN_F(CY), HYPAN_F(CL), HYPAN_F(CD), HYPAN_F(Cm), HYPAN_F(Cn), HYPAN_F(Cl), HYPAN_F(xcp);
   if (with_hinge) HYPAN_F(Ch);
   HYPAN_F(CA_pressure), HYPAN_F(CA_friction), HYPAN_F(CA_base);
+  HYPAN_F(CN_crossflow), HYPAN_F(Cm_crossflow);
   if (!body_keys.empty()) {
     InsertBodyColumns<CaseRow>(t, body_keys);
     HYPAN_F(reference_area), HYPAN_F(reference_length);
@@ -267,12 +269,14 @@ CaseRow ToRow(const CaseResult& c) {
   r.CN = c.CN, r.CA = c.CA, r.CY = c.CY, r.CL = c.CL, r.CD = c.CD, r.Cm = c.Cm, r.Cn = c.Cn, r.Cl = c.Cl;
   r.xcp = c.xcp;
   r.CA_pressure = c.CA_pressure, r.CA_friction = c.CA_friction, r.CA_base = c.CA_base;
+  r.CN_crossflow = c.CN_crossflow, r.Cm_crossflow = c.Cm_crossflow;
   r.Ch = c.Ch.value_or(0.0);
   PutBody(r, c.body);
   r.reference_area = c.reference_area, r.reference_length = c.reference_length;
   return r;
 }
-CaseResult FromRow(const CaseRow& r, bool has_hinge, bool has_split, const std::vector<std::string>& body_keys) {
+CaseResult FromRow(const CaseRow& r, bool has_hinge, bool has_split, bool has_crossflow,
+                   const std::vector<std::string>& body_keys) {
   CaseResult c;
   c.mach = r.mach, c.alpha_deg = r.alpha_deg, c.beta_deg = r.beta_deg, c.k = r.k;
   c.status = Get(r.status);
@@ -284,6 +288,7 @@ CaseResult FromRow(const CaseRow& r, bool has_hinge, bool has_split, const std::
     c.CA_pressure = r.CA_pressure, c.CA_friction = r.CA_friction, c.CA_base = r.CA_base;
   else
     c.CA_pressure = r.CA;
+  if (has_crossflow) c.CN_crossflow = r.CN_crossflow, c.Cm_crossflow = r.Cm_crossflow;  // else none (older files)
   if (has_hinge) c.Ch = r.Ch;
   c.body = GetBody(r, body_keys);
   if (!body_keys.empty()) c.reference_area = r.reference_area, c.reference_length = r.reference_length;
@@ -581,11 +586,12 @@ void ReadMotions(hid_t file, std::vector<CaseResult>& cases) {
 void ReadResultTables(hid_t file, const std::string& what, std::vector<CaseResult>& cases,
                       std::vector<DerivativeRow>& derivatives, bool& hinge) {
   std::vector<std::string> keys;
-  bool split = false;
+  bool split = false, crossflow = false;
   {
     const Id set(H5Dopen2(file, "cases", H5P_DEFAULT), H5Dclose, what + ": no /cases table");
     hinge = HasMember(set, "Ch");
     split = HasMember(set, "CA_friction");
+    crossflow = HasMember(set, "CN_crossflow");
     keys = PresentBodyKeys(set);
   }
   DerivativeColumns with;
@@ -599,7 +605,8 @@ void ReadResultTables(hid_t file, const std::string& what, std::vector<CaseResul
   }
   const Id ct(CaseType(true, SweptParameterKeys()), H5Tclose, "case type"),
       dt(DerivativeType(SweptParameterKeys(), {true, true, true, true, true, true}), H5Tclose, "derivative type");
-  for (const auto& r : ReadTable<CaseRow>(file, "cases", ct)) cases.push_back(FromRow(r, hinge, split, keys));
+  for (const auto& r : ReadTable<CaseRow>(file, "cases", ct))
+    cases.push_back(FromRow(r, hinge, split, crossflow, keys));
   for (const auto& r : ReadTable<DerivativeRowH5>(file, "derivatives", dt))
     derivatives.push_back(FromRow(r, keys, with));
   ReadMotions(file, cases);
@@ -680,8 +687,11 @@ std::string ReadMetaAttribute(hid_t attr, const std::string& what) {
 }  // namespace
 
 std::string JobDigest(const std::string& job_text) {
+  // The results' version goes in with the text: a part written when a default changed what the
+  // same job computes (2: the viscous crossflow with a flight condition) is recomputed, not merged.
+  const std::string text = "hypan results 2\n" + job_text;
   std::uint64_t h = 14695981039346656037ull;  // FNV-1a offset basis and prime
-  for (unsigned char c : job_text) h = (h ^ c) * 1099511628211ull;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
   return fmt::format("{:016x}", h);
 }
 

@@ -37,7 +37,8 @@ const std::map<std::string, std::vector<std::string>>& ValidKeys() {
       {"method",
        {"model", "pressure", "base_pressure", "harmonic_tolerance", "harmonic_max_level", "equivalent_mach",
         "k_mapping", "rotationality", "min_cone_angle_deg", "steady_euler", "influence_mach", "compressibility_axis",
-        "planar_quads", "boundary_condition", "max_memory_gb", "blunt_faces", "spherical_cap", "displacement"}},
+        "planar_quads", "boundary_condition", "max_memory_gb", "blunt_faces", "spherical_cap", "displacement",
+        "crossflow"}},
       {"motion", {"pivot", "rigid", "modes", "rate_normalization"}},
       {"output", {"cp", "store_cp"}},
   };
@@ -729,6 +730,10 @@ void ParseSurfaces(const Reader& r, const toml::table& root, JobPurpose purpose,
                fmt::format("'{}' deflected oppositely (a roll control) with tables in another plane is not built yet: "
                            "its flow's sidewash reaches the other plane; deflection_mode = \"pitch\" deflects it alike",
                            s.name));
+  if (job.body.kind == "none" && job.method.crossflow == "jorgensen")
+    r.Fail(root["method"]["crossflow"].node()->source(),
+           "crossflow = \"jorgensen\" is a body's (a circular cylinder's crossflow drag): lifting surfaces alone "
+           "have no body; leave crossflow out for [body] kind = \"none\"");
   if (job.body.kind == "none" && job.method.displacement != "none")
     r.Fail(root["method"]["displacement"].node()->source(),
            "the boundary layer's displacement on lifting surfaces is not built yet (their skin friction is): "
@@ -979,6 +984,7 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
     choice("blunt_faces", {"modified-newtonian", "newtonian", "none"}, job.method.blunt_faces);
     choice("spherical_cap", {"newtonian", "unified"}, job.method.spherical_cap);
     choice("displacement", {"none", "effective-body"}, job.method.displacement);
+    choice("crossflow", {"auto", "jorgensen", "none"}, job.method.crossflow);
     if (const auto* n = method->get("compressibility_axis")) {
       if (n->is_array()) {
         job.method.compressibility_direction = Triple(r, *n, "compressibility_axis");
@@ -1092,6 +1098,10 @@ Job ParseJobText(const std::string& text, const std::string& source_name, JobPur
   if (purpose == JobPurpose::kRun && job.Unsteady() && axis != "body" && axis != "auto")
     r.Fail(root["method"]["compressibility_axis"].node()->source(),
            "a compressibility axis other than \"body\" is steady only (k > 0 and [motion] need \"body\")");
+  if (job.method.crossflow == "jorgensen" && IsConeModel(job.method.model))
+    r.Fail(root["method"]["crossflow"].node()->source(),
+           fmt::format("crossflow = \"jorgensen\" needs a panel model: model '{}' is the inviscid cone theory",
+                       job.method.model));
   if (job.method.displacement != "none" && !job.flow.flight.Viscous() && job.flow.case_flight_key.empty())
     r.Fail(root["method"]["displacement"].node()->source(),
            fmt::format("displacement = \"{}\" needs a flight condition ([flow] or [[case]] reynolds_number or "

@@ -65,7 +65,7 @@ void CheckCase(CaseResult& c) {
 
 void BlankCase(CaseResult& c) {
   c.CN = c.CA = c.CY = c.CL = c.CD = c.Cm = c.Cn = c.Cl = c.xcp = kNaN;
-  c.CA_pressure = c.CA_friction = c.CA_base = kNaN;
+  c.CA_pressure = c.CA_friction = c.CA_base = c.CN_crossflow = c.Cm_crossflow = kNaN;
   if (c.Ch) c.Ch = kNaN;
   for (auto& k : c.components) {
     k.CN = k.CA = k.CY = k.Cm = k.Cn = k.Cl = kNaN;

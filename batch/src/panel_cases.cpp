@@ -141,6 +141,8 @@ engine::AnalysisSpec SpecOf(const Job& job, const engine::Panels& panels,
   spec.base_cp = m.base_cp;
   if (m.displacement == "effective-body") spec.displacement = engine::AnalysisSpec::Displacement::kEffectiveBody;
   if (job.flow.flight.Viscous()) spec.flight = FlightConditionOf(job.flow.flight);
+  if (m.crossflow == "jorgensen" || (m.crossflow == "auto" && spec.flight))
+    spec.crossflow = engine::AnalysisSpec::Crossflow::kJorgensen;
   // The bent nose's hinge moment: the nose about the y-parallel axis through the hinge station.
   if (job.body.kind == "bent-nose") {
     spec.hinged_component = panels.ComponentIndex("nose");
@@ -377,6 +379,7 @@ void RunCase(PanelRun& run, const engine::MachPoint* point, const engine::Harmon
   r.CA_base = c.CA_base;
   r.CA_friction = c.friction ? c.friction->CA : 0.0;
   r.CA_pressure = r.CA - r.CA_base - r.CA_friction;
+  if (c.crossflow) r.CN_crossflow = c.crossflow->CN, r.Cm_crossflow = c.crossflow->Cm;
   const engine::LoadReference& ref = run.analysis.reference();
   // At zero normal force the centre of pressure is the derivatives' (its limit).
   r.xcp = engine::CentreOfPressure(ref, l.CN, l.CA, l.Cm, d.xcp);
@@ -393,6 +396,10 @@ void RunCase(PanelRun& run, const engine::MachPoint* point, const engine::Harmon
   if (harmonic && harmonic->model()) {
     try {
       AddMotionLoads(run, *harmonic, c, r);
+      if (c.crossflow && (alpha_deg != 0 || beta_deg != 0))
+        notes.push_back(
+            "the motion loads leave out the viscous crossflow's change with incidence (they are the attached flow's "
+            "and the friction's; docs/viscous.md)");
     } catch (const engine::InputError& e) {
       return push_failed(r, e.what());
     }

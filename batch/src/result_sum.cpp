@@ -77,6 +77,7 @@ void AddResults(RunResult& a, const RunResult& b, const engine::LoadReference& r
     x.CN += y.CN, x.CA += y.CA, x.CY += y.CY, x.CL += y.CL, x.CD += y.CD;
     x.Cm += y.Cm, x.Cn += y.Cn, x.Cl += y.Cl;
     x.CA_pressure += y.CA_pressure, x.CA_friction += y.CA_friction, x.CA_base += y.CA_base;
+    x.CN_crossflow += y.CN_crossflow, x.Cm_crossflow += y.Cm_crossflow;
     // Without a normal force a case's x_cp is its summed row's, as a single part's is its row's.
     double row_xcp = x.xcp;
     for (const DerivativeRow& d : a.derivatives)

@@ -138,7 +138,8 @@ void RunUnit(const Job& job, const BodyVariant& body, const std::vector<Group>& 
 std::string PartProblem(const GroupResult& part, const Job& job, const Group& g, const BodyVariant& body,
                         const std::string& digest) {
   if (part.job_digest != digest)
-    return part.job_digest.empty() ? "it carries no job digest" : "another job wrote it (its job digest differs)";
+    return part.job_digest.empty() ? "it carries no job digest"
+                                   : "another job, or another version of hypan, wrote it (its job digest differs)";
   const std::vector<std::pair<double, double>> angles = job.flow.AnglesOf(g.mach, g.k);
   if (part.cases.size() != angles.size())
     return fmt::format("{} cases where the group has {}", part.cases.size(), angles.size());

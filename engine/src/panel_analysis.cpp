@@ -15,6 +15,11 @@
 namespace hypan::engine {
 namespace {
 
+// M∞ sin σ of the measured normal force the panel pressures at incidence are validated against
+// (TN D-4014 at M 4.63 and 20.91 deg, 4.63 sin 20.91° = 1.652, docs/validation/crossflow.md); beyond
+// it a case says so.
+constexpr double kValidatedCrossflowMach = 1.66;
+
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 // The solution marches along the compressibility axis: its Mach cones bound the flow's domain of
@@ -89,6 +94,8 @@ PanelAnalysis::PanelAnalysis(const Panels& body, const LoadReference& reference,
   base_ = body.ComponentIndex("base");
   include_ = ForebodyComponents(body, spec_.base != AnalysisSpec::Base::kNone && base_ >= 0);
   if (spec_.flight) lengths_ = SurfaceRunningLengths(body);
+  if (spec_.crossflow != AnalysisSpec::Crossflow::kNone)
+    crossflow_body_ = MeasureCrossflowBody(body, ForebodyComponents(body, false));
   if (spec_.hinged_component >= static_cast<int>(body.component_names.size()))
     throw InputError("hinge",
                      fmt::format("hinged component {} of {}", spec_.hinged_component, body.component_names.size()));
@@ -174,6 +181,16 @@ MachPoint::MachPoint(const PanelAnalysis& analysis, double mach)
                            nose / kDeg)
              : std::string("no panel at the apex turns the flow: isentropic")});
   }
+  if (spec.crossflow != AnalysisSpec::Crossflow::kNone) {
+    const CrossflowBody& x = analysis.crossflow_body_;
+    choices_.push_back({"crossflow", "jorgensen",
+                        fmt::format("Jorgensen's viscous crossflow eta C_dn (A_p/A_ref) sin^2(incidence) added to the "
+                                    "steady loads, for a body of fineness {:.4g} (length {:.6g}, diameter {:.6g}); "
+                                    "none at first order in alpha (docs/viscous.md)",
+                                    x.fineness(), x.length, x.diameter)});
+    if (!(x.fineness() >= 2 && x.fineness() <= 40))
+      choices_.back().reason += "; outside the fineness 2-40 of Jorgensen's length factor, held at its end value";
+  }
   if (spec.base == AnalysisSpec::Base::kValue) base_cp_ = spec.base_cp;
   if (spec.base == AnalysisSpec::Base::kVacuum) base_cp_ = kernels::VacuumCp(mach, base_options_.gamma);
   if (spec.base == AnalysisSpec::Base::kCorrelation && analysis.base_ >= 0) {
@@ -236,7 +253,15 @@ MachPoint::MachPoint(const PanelAnalysis& analysis, double mach)
     const double a = along_alpha ? 1.0 : 0.0, b = 1.0 - a;
     if (spec.wind_axes) {  // the axes turn with α: the derivative of the wind-axis solutions themselves
       const double h = kWindDerivativeStep;
-      add(SolveInWindAxes(a * h, b * h, false).loads, SolveInWindAxes(-a * h, -b * h, false).loads, h, true);
+      // Without the crossflow, whose first-order part is zero (a difference would leave O(h) of it).
+      auto attached = [&](double sign) {
+        SteadyCase c = SolveInWindAxes(sign * a * h, sign * b * h, false);
+        if (c.crossflow)
+          for (double BodyLoads::*f : {&BodyLoads::CN, &BodyLoads::Cm, &BodyLoads::CY, &BodyLoads::Cn, &BodyLoads::Cl})
+            c.loads.*f -= (*c.crossflow).*f;
+        return c.loads;
+      };
+      add(attached(1), attached(-1), h, true);
     }
     if (spec.flight) {  // the friction's part, by a central difference (it costs one pass over the panels)
       const double h = 1e-4;
@@ -331,6 +356,7 @@ void MachPoint::Finish(const SteadyLinearModel& m, const Eigen::Matrix3d& axes, 
   if (spec.base != AnalysisSpec::Base::kNone && an.base_ >= 0)
     for (std::size_t i = 0; i < panels.count; ++i)
       if (panels.component[i] == an.base_) c.flow.cp[i] = base_cp_;
+  HoldAtStagnation(a, b, c);
   if (with_fields) c.fields = ComputePanelFields(m, c.flow, c.flow.cp, panels, axes, mach_, an.reference().area);
   c.loads = IntegrateLoads(panels, c.flow.cp, an.reference(), an.included_components());
   AddWindAxisLoads(c.loads, a, b);
@@ -356,8 +382,72 @@ void MachPoint::Finish(const SteadyLinearModel& m, const Eigen::Matrix3d& axes, 
     c.friction = fl;
     if (with_fields) c.wall_shear = std::move(f);
   }
+  if (spec.crossflow != AnalysisSpec::Crossflow::kNone) AddCrossflow(a, b, c);
   if (c.flow.vacuum_panels)
     c.notes.push_back(fmt::format("{} panels at the vacuum limit Cp = {:.4f}", c.flow.vacuum_panels, vacuum_cp));
+  if (const Eigen::Vector3d v = FlowDirectionOf(a, b).v; mach_ * std::hypot(v.y(), v.z()) > kValidatedCrossflowMach)
+    c.notes.push_back(fmt::format(
+        "M sin(incidence) = {:.3g}, beyond the {} to which the panel pressures at incidence are validated: their "
+        "normal force grows with Mach number where a hypersonic flow's does not (docs/reliability.md, \"Large "
+        "incidence at high Mach numbers\")",
+        mach_ * std::hypot(v.y(), v.z()), kValidatedCrossflowMach));
+}
+
+void MachPoint::HoldAtStagnation(double a, double b, SteadyCase& c) const {
+  const PanelAnalysis& an = *analysis_;
+  const double limit = NewtonianCpMax(BluntFaceModel::kModifiedNewtonian, mach_, an.spec().steady.gamma);
+  std::size_t above = 0;
+  double highest = limit;
+  std::vector<double>& cp = c.flow.cp;
+  for (std::size_t i = 0; i < cp.size(); ++i) {
+    if ((!newtonian_.empty() && newtonian_[i]) || an.body().component[i] == an.base_) continue;  // set, not solved
+    if (cp[i] > limit) ++above, highest = std::max(highest, cp[i]), cp[i] = limit;
+  }
+  if (above == 0) return;
+  const Eigen::Vector3d v = FlowDirectionOf(a, b).v;
+  c.notes.push_back(fmt::format(
+      "{} panels above the stagnation pressure behind a normal shock, which no steady flow passes (up to Cp = {:.4g}), "
+      "held at it, Cp = {:.4f}: the panel pressures are beyond their range there (M sin(incidence) = {:.3g}; "
+      "docs/reliability.md)",
+      above, highest, limit, mach_ * std::hypot(v.y(), v.z())));
+}
+
+void MachPoint::AddCrossflow(double a, double b, SteadyCase& c) const {
+  const PanelAnalysis& an = *analysis_;
+  const Panels& panels = an.body();
+  const ViscousCrossflow x = ComputeViscousCrossflow(panels, FlowDirectionOf(a, b).v, mach_, an.crossflow_body_,
+                                                     ForebodyComponents(panels, false));
+  BodyLoads l = IntegrateTractionLoads(panels, x.traction, an.reference(), an.included_components());
+  AddWindAxisLoads(l, a, b);
+  AddLoads(c.loads, l);
+  const std::vector<BodyLoads> per = IntegrateComponentTractionLoads(panels, x.traction, an.reference());
+  for (std::size_t k = 0; k < per.size(); ++k) AddLoads(c.components[k], per[k]);
+  if (an.spec().hinged_component >= 0)
+    *c.Ch += TractionHingeMoment(panels, x.traction, an.spec().hinged_component, an.spec().hinge, an.reference());
+  c.crossflow = l;
+  // Where the crossflow analogy is stretched (docs/viscous.md, "Viscous crossflow").
+  if (x.incidence > kCrossflowValidatedIncidence)
+    c.notes.push_back(
+        fmt::format("viscous crossflow at {:.1f} deg incidence: beyond the {:.0f} deg to which it is "
+                    "validated here, where the lee vortices may turn asymmetric",
+                    x.incidence / kDeg, kCrossflowValidatedIncidence / kDeg));
+  if (an.spec().model == PanelModelKind::kUnified && mach_ > kCrossflowOverlapMach &&
+      x.incidence > kCrossflowOverlapIncidence)
+    c.notes.push_back(fmt::format(
+        "viscous crossflow at M = {} and {:.1f} deg: the panel method's own windward compression grows with incidence "
+        "here and overlaps the crossflow drag, so their sum overstates CN (against measurements at M 3.96 and 4.63 "
+        "beyond 12 deg, up to 27 % high: docs/validation/crossflow.md)",
+        mach_, x.incidence / kDeg));
+  if (an.spec().flight && x.crossflow_mach < 0.4) {
+    const double re =
+        Flight().reynolds_number * an.crossflow_body_.diameter / an.reference().length * std::sin(x.incidence);
+    if (re > kCriticalCrossflowReynolds)
+      c.notes.push_back(fmt::format(
+          "viscous crossflow: the crossflow Reynolds number on the diameter, {:.3g}, is above a cylinder's critical "
+          "{:.0e} at crossflow Mach {:.2f}, where its drag falls below the subcritical C_dn used: the crossflow force "
+          "is an upper bound",
+          re, kCriticalCrossflowReynolds, x.crossflow_mach));
+  }
 }
 
 FlightCondition MachPoint::Flight() const {

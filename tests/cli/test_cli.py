@@ -919,9 +919,11 @@ class Cli(unittest.TestCase):
 
     def test_a_stream_not_supersonic_along_the_compressibility_axis_fails_its_case(self):
         # M cos(theta) <= 1: the Mach cones along the axis no longer bound the domain of dependence.
+        # (From 50 deg at M 2 the windward panels pass the normal shock's stagnation pressure: held
+        # at it, test_pressures_beyond_a_normal_shocks_stagnation_are_held_at_it.)
         body = ('[body]\nkind = "ogive-cylinder"\nnose_length = 3\ndiameter = 1\ncylinder_length = 2\n'
                 'axial_panels = 12\ncircumferential_panels = 12\n')
-        for flow, method, bad in (("mach = [2]\nalpha_deg = [0, 59, 61, 89.999]", "", {61.0, 89.999}),
+        for flow, method, bad in (("mach = [2]\nalpha_deg = [0, 40, 61, 89.999]", "", {61.0, 89.999}),
                                   ("mach = [2]\nalpha_deg = [0]", "compressibility_axis = [1e-300, 0, 1]\n", {0.0})):
             name = self.write_job(f"{body}[flow]\n{flow}\n[method]\n{method}")
             p = run("run", name, "--json")
@@ -1322,7 +1324,7 @@ class Cli(unittest.TestCase):
             p = run("run", name, "--out", str(out), "--resume")
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertEqual(p.stderr.count("cannot be used"), 3, p.stderr)
-            self.assertIn("another job wrote it (its job digest differs)", p.stderr)
+            self.assertIn("another job, or another version of hypan, wrote it (its job digest differs)", p.stderr)
             with h5py.File(ref) as a, h5py.File(out) as b:
                 self.assertEqual(b["meta"].attrs["complete"], "true")
                 self.assertEqual(a["cases"][...].tolist(), b["cases"][...].tolist())
@@ -1559,6 +1561,88 @@ class Cli(unittest.TestCase):
         for c in json.loads(p.stdout)["cases"]:
             self.assertEqual(c["status"], "failed")
             self.assertIn("boundary layer is not thin", c["message"])
+
+    def test_a_flight_condition_adds_the_viscous_crossflow_at_incidence(self):
+        # docs/viscous.md, "Viscous crossflow": with a flight condition (crossflow = "auto") the
+        # case rows carry Jorgensen's crossflow in CN and Cm, split out as CN_crossflow and
+        # Cm_crossflow (JSON and HDF5); nothing at zero incidence and no change to the derivatives;
+        # "none" leaves it out; "jorgensen" adds it without a flight condition; lifting surfaces
+        # alone refuse it.
+        import h5py
+        body = ('[body]\nkind = "ogive-cylinder"\nnose_length = 3\ndiameter = 1\ncylinder_length = 7\n'
+                'axial_panels = 40\ncircumferential_panels = 12\nsymmetry = "half"\n'
+                '[reference]\narea = 0.7853981633974483\nlength = 1\nmoment_center = [0, 0, 0]\n'
+                '[flow]\nmach = 2\nalpha_deg = [0, 10, 25]\n')
+        def cases(job, *extra):
+            p = run("run", self.write_job(job), "--json", *extra)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            return json.loads(p.stdout)
+        inviscid = cases(body)
+        viscous = cases(body + 'reynolds_number = 1e6\n')
+        without = cases(body + 'reynolds_number = 1e6\n[method]\ncrossflow = "none"\n')
+        alone = cases(body + '[method]\ncrossflow = "jorgensen"\n')
+        d = viscous["derivatives"][0]
+        self.assertEqual(d["method"]["crossflow"], "jorgensen")
+        self.assertRegex(d["method_reasons"]["crossflow"], r"fineness 10 \(length 10, diameter 1\)")
+        self.assertNotIn("crossflow", inviscid["derivatives"][0]["method"])
+        self.assertNotIn("crossflow", without["derivatives"][0]["method"])
+        self.assertAlmostEqual(d["CN_alpha"], without["derivatives"][0]["CN_alpha"], places=12)
+        for a, v, w, j in zip(inviscid["cases"], viscous["cases"], without["cases"], alone["cases"]):
+            self.assertEqual(a["CN_crossflow"], 0)
+            self.assertEqual(w["CN_crossflow"], 0)
+            self.assertAlmostEqual(v["CN"] - v["CN_crossflow"], w["CN"], places=12)
+            self.assertAlmostEqual(v["Cm"] - v["Cm_crossflow"], w["Cm"], places=12)
+            self.assertAlmostEqual(j["CN"] - j["CN_crossflow"], a["CN"], places=12)
+            self.assertAlmostEqual(j["CN_crossflow"], v["CN_crossflow"], places=12)
+            if v["alpha_deg"] == 0:
+                self.assertEqual(v["CN_crossflow"], 0)
+                continue
+            # sin^2(alpha): the 25 deg force over the 10 deg one, with the factor at each M sin(alpha)
+            self.assertGreater(v["CN_crossflow"], 0.5 * v["CN"] if v["alpha_deg"] == 25 else 0.2 * v["CN"])
+            # at the planform's centroid: between the nose's end and the body's
+            self.assertTrue(3 < -v["Cm_crossflow"] / v["CN_crossflow"] < 7, v)
+        self.assertEqual(["20 deg to which it is validated" in c["message"] for c in viscous["cases"]],
+                         [False, False, True])
+        with tempfile.TemporaryDirectory() as t:
+            out = Path(t) / "r.h5"
+            cases(body + 'reynolds_number = 1e6\n', "--out", str(out))
+            with h5py.File(out, "r") as f:
+                rows = f["cases"][:]
+                for got, want in zip(rows["CN_crossflow"], [c["CN_crossflow"] for c in viscous["cases"]]):
+                    self.assertAlmostEqual(got, want, places=12)
+                self.assertIn("Cm_crossflow", rows.dtype.names)
+        wing = '[body]\nkind = "none"\n[[surface]]\nroot_chord = 1\nspan = 1\n[flow]\nmach = 2\n'
+        p = run("run", self.write_job(wing + '[method]\ncrossflow = "jorgensen"\n'), "--json")
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("crossflow", p.stderr)
+        p = run("run", self.write_job(body + '[method]\ncrossflow = "allen"\n'), "--json")
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("crossflow", p.stderr)
+
+    def test_pressures_beyond_a_normal_shocks_stagnation_are_held_at_it(self):
+        # docs/reliability.md, "Large incidence at high Mach numbers": at M 20 and 20 deg the
+        # isentropic rule on the cylinder gives Cp of about 20, above the 1.8374 behind a normal
+        # shock: those panels are held at it and the case says so; beyond M sin(incidence) = 1.66
+        # (the validated range) the case says that too; at M 4 (0.69 and 1.37) nothing is said.
+        job = ('[body]\nkind = "ogive-cylinder"\nnose_length = 3\ndiameter = 1\ncylinder_length = 7\n'
+               'axial_panels = 40\ncircumferential_panels = 12\nsymmetry = "half"\n'
+               '[flow]\nmach = [4, 20]\nalpha_deg = [10, 20]\n')
+        with tempfile.TemporaryDirectory() as t:
+            p = run("run", self.write_job(job), "--json", "--cp", str(Path(t) / "cp.vtp"))
+            vtp = (Path(t) / "cp.vtp").read_text()
+        self.assertEqual(p.returncode, 0, p.stderr)
+        cases = {(c["mach"], c["alpha_deg"]): c for c in json.loads(p.stdout)["cases"]}
+        held = cases[(20, 20)]
+        self.assertEqual(held["status"], "ok")
+        self.assertRegex(held["message"], r"\d+ panels above the stagnation pressure behind a normal shock, which no "
+                                          r"steady flow passes \(up to Cp = \d+\.?\d*\), held at it, Cp = 1\.8374")
+        self.assertIn("M sin(incidence) = 6.84, beyond the 1.66", held["message"])
+        self.assertNotIn("stagnation", cases[(20, 10)]["message"])
+        self.assertIn("M sin(incidence) = 3.47, beyond the 1.66", cases[(20, 10)]["message"])
+        for key in ((4, 10), (4, 20)):
+            self.assertNotIn("M sin(incidence)", cases[key]["message"])
+        values = re.search(r'Name="Cp M=20 alpha=20 beta=0"[^>]*>(.*?)</DataArray>', vtp, re.S).group(1).split()
+        self.assertAlmostEqual(max(float(v) for v in values), 1.8374, delta=1e-4)
 
     def test_flight_condition_sweeps_like_a_body_parameter(self):
         # altitude_m (or reynolds_number) as a list: every value runs the whole [flow], its rows

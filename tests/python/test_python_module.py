@@ -113,9 +113,10 @@ class PythonModule(unittest.TestCase):
         ref = command_json("run", self._write(job))
         s = hypan.analysis(job).at(6).solve(3.0, fields=True)
         case = [c for c in ref["cases"] if c["mach"] == 6 and c["alpha_deg"] == 3][0]
-        for key in ("CA", "CA_pressure", "CA_friction", "CA_base", "CN", "Cm"):
+        for key in ("CA", "CA_pressure", "CA_friction", "CA_base", "CN", "Cm", "CN_crossflow", "Cm_crossflow"):
             self.assertAlmostEqual(s[key], case[key], places=12, msg=key)
         self.assertGreater(s["CA_friction"], 0)
+        self.assertGreater(s["CN_crossflow"], 0)  # at 3 deg, with the flight condition's default
         self.assertGreater(s["tau_wall"].max(), 0)
 
     def _write(self, text):

@@ -105,6 +105,10 @@ struct MethodSpec {
   // panels moved out by the zero-incidence boundary layer's δ*, engine/viscous/displacement_body.h);
   // "none" (the default): the panels as given. docs/viscous.md, "Displacement".
   std::string displacement = "none";
+  // Jorgensen's viscous crossflow in the steady loads (engine/viscous/viscous_crossflow.h): "auto"
+  // (the default) with a flight condition on a body, else none; "jorgensen"; "none".
+  // docs/viscous.md, "Viscous crossflow".
+  std::string crossflow = "auto";
   double harmonic_tolerance = 1e-4;  // the harmonic kernel's expansion tolerance
   int harmonic_max_level = 4;        // its subdivision limit (4^level sub-triangles)
   // model = "unified" (docs/unified-model.md): the equivalent Mach number ("shock": 1/sin of the

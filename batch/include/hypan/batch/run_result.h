@@ -20,6 +20,8 @@ struct CaseResult {
   // CA = CA_pressure + CA_friction + CA_base: the forebody's pressure, the skin friction (with a
   // flight condition, else 0) and the base's pressure (with base_pressure, else 0).
   double CA_pressure = 0, CA_friction = 0, CA_base = 0;
+  // The viscous crossflow's part of CN and Cm ([method] crossflow, docs/viscous.md; else 0).
+  double CN_crossflow = 0, Cm_crossflow = 0;
   std::optional<double> Ch;  // hinge moment of the hinged component (bent nose), nose-up positive
   // Panel models: the body-axis loads of each component (same reference and moment centre;
   // the base only when base_pressure is set).
@@ -63,7 +65,9 @@ inline std::vector<std::pair<const char*, double>> NamedCoefficients(const CaseR
           {"xcp", c.xcp},
           {"CA_pressure", c.CA_pressure},
           {"CA_friction", c.CA_friction},
-          {"CA_base", c.CA_base}};
+          {"CA_base", c.CA_base},
+          {"CN_crossflow", c.CN_crossflow},
+          {"Cm_crossflow", c.Cm_crossflow}};
 }
 
 // Per-radian static derivatives about the moment centre; xcp from the apex over L_ref.

@@ -26,6 +26,7 @@
 #include "hypan/engine/panel/unsteady_linear.h"
 #include "hypan/engine/panel/unsteady_loads.h"
 #include "hypan/engine/viscous/surface_friction.h"
+#include "hypan/engine/viscous/viscous_crossflow.h"
 
 namespace hypan::engine {
 
@@ -62,6 +63,9 @@ struct AnalysisSpec {
   // zero-incidence layer's δ*, viscous/displacement_body.h), one viscous–inviscid pass; loads and
   // friction stay on the panels themselves. kNone: the panels as given.
   enum class Displacement { kNone, kEffectiveBody } displacement = Displacement::kNone;
+  // Jorgensen's viscous crossflow on the wetted panels in the steady loads (viscous/
+  // viscous_crossflow.h; nothing at first order in α, so no derivative changes); kNone: none.
+  enum class Crossflow { kNone, kJorgensen } crossflow = Crossflow::kNone;
   // The hinge moment of this component (-1: none) about the y-parallel axis through `hinge`.
   int hinged_component = -1;
   Eigen::Vector3d hinge = Eigen::Vector3d::Zero();
@@ -116,6 +120,7 @@ class PanelAnalysis {
   std::vector<bool> include_;
   int base_ = -1;
   RunningLengths lengths_;
+  CrossflowBody crossflow_body_;  // with spec().crossflow
   friend class MachPoint;
 };
 
@@ -130,6 +135,7 @@ struct SteadyCase {
   BodyLoads loads;         // body and wind axes: pressure, base and friction
   double CA_base = 0;      // the base's part of loads.CA (0 without a base pressure)
   std::optional<BodyLoads> friction;          // with a flight condition: the friction's part of loads
+  std::optional<BodyLoads> crossflow;         // with crossflow: the viscous crossflow's part of loads
   std::optional<SurfaceFriction> wall_shear;  // with a flight condition and with_fields
   std::optional<double> Ch;
   std::vector<BodyLoads> components;  // per component of the panels, with their friction
@@ -212,6 +218,9 @@ class MachPoint {
   void Finish(const SteadyLinearModel& m, const Eigen::Matrix3d& axes, double a, double b, bool with_fields,
               SteadyCase& c) const;
   SurfaceFriction Friction(std::span<const double> cp, double a, double b) const;
+  void AddCrossflow(double a, double b, SteadyCase& c) const;  // its loads into c, with notes
+  // Holds a solved panel's Cp at the normal shock's stagnation pressure where it exceeds it, with a note.
+  void HoldAtStagnation(double a, double b, SteadyCase& c) const;
   FlightCondition Flight() const;  // the spec's, its Reynolds number at this Mach number
   std::unique_ptr<UnsteadyLinearModel> HarmonicModel(double k) const;
   // The steady model (and the unified set-up, with its rate term if `with_rates`) on `panels` in the
